@@ -1,0 +1,46 @@
+# Two commands: `make lab` and `make test` (see README.md). Each makes .venv and installs
+# requirements.txt into it when the requirements changed since the last install.
+PYTHON ?= python3
+VENV := .venv
+BIN := $(VENV)/bin
+STAMP := $(VENV)/.requirements-installed
+CHROMIUM ?= /usr/bin/chromium
+
+.PHONY: lab test unit notebooks e2e lint bench clean
+
+$(STAMP): requirements.txt pyproject.toml
+	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
+	$(BIN)/python -m pip install --quiet --upgrade pip
+	$(BIN)/python -m pip install --quiet -r requirements.txt
+	touch $(STAMP)
+
+lab: $(STAMP)
+	$(BIN)/jupyter lab notebooks/00_overview.ipynb
+
+test: $(STAMP)
+	$(BIN)/ruff check .
+	$(BIN)/python -m pytest
+	@if [ -x $(CHROMIUM) ]; then $(MAKE) --no-print-directory e2e-run; \
+	else echo "make test: SKIPPED the browser tests (tests/e2e): $(CHROMIUM) not found; 'make e2e' installs Chromium and runs them"; fi
+
+e2e: $(STAMP)
+	@if [ ! -x $(CHROMIUM) ]; then apt-get update && apt-get install -y chromium; fi
+	$(MAKE) --no-print-directory e2e-run
+
+e2e-run:
+	$(BIN)/python -m pytest -p no:nbval tests/e2e -o addopts="" -o testpaths=tests/e2e
+
+unit: $(STAMP)
+	$(BIN)/python -m pytest tests
+
+notebooks: $(STAMP)
+	$(BIN)/python -m pytest notebooks
+
+lint: $(STAMP)
+	$(BIN)/ruff check .
+
+bench: $(STAMP)
+	for script in benchmarks/bench_*.py; do $(BIN)/python $$script || exit 1; done
+
+clean:
+	rm -rf $(VENV)

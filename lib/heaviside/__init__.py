@@ -1,0 +1,35 @@
+"""heaviside: the maths of NACA Report 560 (R. T. Jones, 1936), "A simplified application of
+the method of operators to the calculation of disturbed motions of an airplane".
+
+Conventions, stated once for the whole package
+----------------------------------------------
+* A polynomial in the operator D is a sequence of coefficients, **highest power first**,
+  as the report writes F(D) = D^4 + a D^3 + b D^2 + c D + d (eq. (11)), and as
+  ``numpy.roots`` and ``scipy.signal`` take them: ``[1, 2, 3]`` is ``D^2 + 2 D + 3``.
+  Where sympy expressions in ``D`` are accepted, they are converted by one helper.
+* Time is in seconds, speeds in ft/s, angles in radians, angular rates in rad/s.
+* Roots are returned sorted by real part, then by imaginary part.
+
+Modules
+-------
+airplane
+    The report's airplane, read from ``data/airplane_1600lb.yaml`` (eqs. (30)-(31)).
+plots, widgets
+    Figure style and the interactive-panel machinery shared by the notebooks.
+"""
+
+from heaviside.airplane import (
+    DEFAULT_AIRPLANE_PATH,
+    Airplane,
+    AirplaneDataError,
+    LateralDerivatives,
+    load_airplane,
+)
+
+__all__ = [
+    "DEFAULT_AIRPLANE_PATH",
+    "Airplane",
+    "AirplaneDataError",
+    "LateralDerivatives",
+    "load_airplane",
+]

@@ -23,13 +23,13 @@ from typing import Any
 import yaml
 
 __all__ = [
+    "DEFAULT_AIRPLANE_PATH",
     "Airplane",
     "AirplaneDataError",
     "BankSpecification",
     "ExampleII",
     "LateralDerivatives",
     "load_airplane",
-    "DEFAULT_AIRPLANE_PATH",
 ]
 
 DEFAULT_AIRPLANE_PATH = Path(__file__).resolve().parents[2] / "data" / "airplane_1600lb.yaml"
@@ -262,7 +262,8 @@ class _Reader:
             name=self.text(plane, "name", "airplane"),
             type=self.text(plane, "type", "airplane"),
             dihedral_deg=self.quantity(plane, "dihedral", "airplane"),
-            table=tuple(self.derivative_row(row, f"stability_derivatives[{i}]") for i, row in enumerate(rows)),
+            table=tuple(self.derivative_row(row, f"stability_derivatives[{i}]")
+                        for i, row in enumerate(rows)),
             example_i=self.example_i(root),
             example_ii=self.example_ii(root),
             printed=printed,

@@ -1,0 +1,194 @@
+"""Interactive-panel machinery shared by the notebooks: sliders, one live figure, a readout.
+
+A panel owns a matplotlib figure drawn on an ipympl canvas (no pyplot, so the notebook's
+static figures stay inline PNGs) and a callback that *updates artists in place* when a
+control moves. The maths stays in the other modules; the per-lesson panels live in
+:mod:`heaviside.panels`.
+
+Displaying a :class:`Panel` gives the live widget in a running kernel, and a PNG of its
+current state for a reader without a kernel (GitHub, nbviewer); its ``text/plain`` form is
+a fixed line, so nbval can compare the cell.
+
+Public API
+----------
+live_figure
+    A Figure on an ipympl canvas, in the suite's style.
+slider, int_slider, dropdown
+    Controls with LaTeX labels and units, updating while dragged.
+Panel
+    Controls + live figure + readout; routes bad slider settings to a message.
+PanelMessage
+    Raise from an update callback to show a message (e.g. "double root here") instead of a plot.
+"""
+
+from __future__ import annotations
+
+import base64
+import html
+import io
+import traceback
+from collections.abc import Callable, Mapping
+from typing import Any
+
+import ipywidgets as w
+from ipympl.backend_nbagg import Canvas, FigureManager
+from matplotlib.figure import Figure
+
+from heaviside.plots import use_style
+
+__all__ = ["Panel", "PanelMessage", "dropdown", "int_slider", "live_figure", "slider"]
+
+
+class PanelMessage(ValueError):
+    """A slider setting the maths cannot show; the panel prints the message, not a traceback."""
+
+
+_figure_count = 0
+
+
+def live_figure(nrows: int = 1, ncols: int = 1, figsize: tuple[float, float] = (7.0, 3.6), **kwargs):
+    """A figure on an ipympl canvas (updates in place in a live kernel), in the suite's style.
+
+    Returns
+    -------
+    fig, axes : matplotlib Figure and Axes (an array when nrows*ncols > 1), as ``plt.subplots``.
+    """
+    global _figure_count
+    use_style()
+    fig = Figure(figsize=figsize, layout="constrained")
+    axes = fig.subplots(nrows, ncols, **kwargs)
+    canvas = Canvas(fig)
+    _figure_count += 1
+    FigureManager(canvas, _figure_count)
+    canvas.header_visible = False
+    canvas.footer_visible = False
+    canvas.resizable = False
+    canvas.toolbar_visible = False
+    return fig, axes
+
+
+def slider(label: str, value: float, min: float, max: float, step: float, unit: str = "",
+           readout_format: str = ".3g") -> w.FloatSlider:
+    """A float slider labelled in LaTeX (e.g. ``r"$L_p$"``) with its unit after the label."""
+    if not min <= value <= max:
+        raise ValueError(f"slider {label!r}: value {value!r} is outside [{min!r}, {max!r}]")
+    description = f"{label} ({unit})" if unit else label
+    return w.FloatSlider(value=value, min=min, max=max, step=step, description=description,
+                         readout_format=readout_format, continuous_update=True,
+                         style={"description_width": "initial"}, layout=w.Layout(width="330px"))
+
+
+def int_slider(label: str, value: int, min: int, max: int, step: int = 1, unit: str = "") -> w.IntSlider:
+    """An integer slider labelled like :func:`slider`."""
+    if not min <= value <= max:
+        raise ValueError(f"int_slider {label!r}: value {value!r} is outside [{min!r}, {max!r}]")
+    description = f"{label} ({unit})" if unit else label
+    return w.IntSlider(value=value, min=min, max=max, step=step, description=description,
+                       continuous_update=True, style={"description_width": "initial"},
+                       layout=w.Layout(width="330px"))
+
+
+def dropdown(label: str, options: Mapping[str, Any] | list, value: Any = None) -> w.Dropdown:
+    """A selector (e.g. the three tabulated flight conditions); ``options`` maps labels to values."""
+    options = dict(options) if isinstance(options, Mapping) else options
+    chosen = value if value is not None else (next(iter(options.values())) if isinstance(options, dict)
+                                             else options[0])
+    return w.Dropdown(options=options, value=chosen, description=label,
+                      style={"description_width": "initial"})
+
+
+class Panel:
+    """Controls, one live figure and a readout, updated in place on every control move.
+
+    Parameters
+    ----------
+    title : str
+        Shown above the controls, and in the panel's ``text/plain`` form.
+    controls : mapping of name -> ipywidgets ValueWidget
+        The sliders and selectors; their names are the keys of the dict the callback gets.
+    figure : matplotlib.figure.Figure
+        From :func:`live_figure`.
+    update : callable(values: dict) -> str
+        Updates the figure's artists (``set_data``, ``set_offsets``, ...) for the controls'
+        current values and returns the readout text (HTML allowed). Raise
+        :class:`PanelMessage` (or ``ValueError``) for a setting the maths cannot show: the
+        message replaces the readout and the figure keeps its last good state. Any other
+        exception is shown with its traceback in the panel's error area (a bug, visible).
+
+    Notes
+    -----
+    The callback runs once at construction, so the figure shows the starting values.
+    :meth:`set` changes controls from code and runs the callback synchronously; tests and
+    ``benchmarks/bench_widgets.py`` use it.
+    """
+
+    def __init__(self, title: str, controls: Mapping[str, w.ValueWidget], figure: Figure,
+                 update: Callable[[dict[str, Any]], str]):
+        if not controls:
+            raise ValueError(f"Panel {title!r}: needs at least one control")
+        self.title = title
+        self.controls = dict(controls)
+        self.figure = figure
+        self._update = update
+        self.readout = w.HTML(layout=w.Layout(min_height="2.5em"))
+        self.readout.add_class("heaviside-readout")
+        self.errors = w.Output()
+        self.message: str | None = None
+        control_box = w.HBox(list(self.controls.values()), layout=w.Layout(flex_flow="row wrap"))
+        self.widget = w.VBox([w.HTML(f"<b>{html.escape(title)}</b>"), control_box, figure.canvas,
+                              self.readout, self.errors])
+        self.widget.add_class("heaviside-panel")
+        self._batching = False
+        for control in self.controls.values():
+            control.observe(self._on_change, names="value")
+        self.refresh()
+        # Lay the figure out once, then freeze the layout: a constrained-layout pass on every
+        # slider move would cost more than the redraw itself.
+        figure.canvas.draw()
+        figure.set_layout_engine("none")
+
+    def values(self) -> dict[str, Any]:
+        """The controls' current values, by name."""
+        return {name: control.value for name, control in self.controls.items()}
+
+    def refresh(self) -> None:
+        """Run the update callback for the current values and redraw."""
+        try:
+            text = self._update(self.values())
+        except ValueError as problem:  # PanelMessage included: a setting the maths cannot show
+            self.message = str(problem)
+            self.readout.value = f"<span style='color:#b00'>&#9888; {html.escape(self.message)}</span>"
+            return
+        except Exception:  # a bug: show it in the panel rather than losing it in the kernel log
+            self.errors.append_stderr(traceback.format_exc())
+            raise
+        self.message = None
+        self.readout.value = text
+        self.figure.canvas.draw_idle()
+
+    def set(self, **values: Any) -> None:
+        """Set controls by name (one callback run for all of them), e.g. ``panel.set(L_p=-2.0)``."""
+        unknown = sorted(set(values) - set(self.controls))
+        if unknown:
+            raise ValueError(f"Panel {self.title!r}: no control named {unknown}; has {sorted(self.controls)}")
+        self._batching = True
+        try:
+            for name, value in values.items():
+                self.controls[name].value = value
+        finally:
+            self._batching = False
+        self.refresh()
+
+    def _on_change(self, _change) -> None:
+        if not self._batching:
+            self.refresh()
+
+    def _repr_mimebundle_(self, **kwargs):
+        bundle = self.widget._repr_mimebundle_(**kwargs)
+        data = bundle[0] if isinstance(bundle, tuple) else bundle
+        data = dict(data)
+        data["text/plain"] = f"[interactive panel: {self.title}]"
+        buffer = io.BytesIO()
+        self.figure.savefig(buffer, format="png")
+        data["image/png"] = base64.b64encode(buffer.getvalue()).decode("ascii")
+        return data

@@ -6,7 +6,7 @@ BIN := $(VENV)/bin
 STAMP := $(VENV)/.requirements-installed
 CHROMIUM ?= /usr/bin/chromium
 
-.PHONY: lab test unit notebooks e2e lint bench clean
+.PHONY: lab test unit notebooks e2e e2e-run lint bench clean
 
 $(STAMP): requirements.txt pyproject.toml
 	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
@@ -17,18 +17,19 @@ $(STAMP): requirements.txt pyproject.toml
 lab: $(STAMP)
 	$(BIN)/jupyter lab notebooks/00_overview.ipynb
 
+# One pytest run: unit tests, nbval over every notebook, and the browser tests (tests/e2e),
+# which skip themselves when Chromium is missing.
 test: $(STAMP)
 	$(BIN)/ruff check .
 	$(BIN)/python -m pytest
-	@if [ -x $(CHROMIUM) ]; then $(MAKE) --no-print-directory e2e-run; \
-	else echo "make test: SKIPPED the browser tests (tests/e2e): $(CHROMIUM) not found; 'make e2e' installs Chromium and runs them"; fi
+	@[ -x $(CHROMIUM) ] || echo "make test: SKIPPED the browser tests (tests/e2e): $(CHROMIUM) not found; 'make e2e' installs Chromium and runs them"
 
 e2e: $(STAMP)
 	@if [ ! -x $(CHROMIUM) ]; then apt-get update && apt-get install -y chromium; fi
 	$(MAKE) --no-print-directory e2e-run
 
 e2e-run:
-	$(BIN)/python -m pytest -p no:nbval tests/e2e -o addopts="" -o testpaths=tests/e2e
+	$(BIN)/python -m pytest tests/e2e
 
 unit: $(STAMP)
 	$(BIN)/python -m pytest tests

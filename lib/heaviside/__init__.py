@@ -25,11 +25,29 @@ from heaviside.airplane import (
     LateralDerivatives,
     load_airplane,
 )
+from heaviside.expansion import (
+    CLUSTER_RTOL,
+    ExpansionError,
+    Response,
+    cosine,
+    expand,
+    exponential,
+    sine,
+    step,
+)
 
 __all__ = [
+    "CLUSTER_RTOL",
     "DEFAULT_AIRPLANE_PATH",
     "Airplane",
     "AirplaneDataError",
+    "ExpansionError",
     "LateralDerivatives",
+    "Response",
+    "cosine",
+    "expand",
+    "exponential",
     "load_airplane",
+    "sine",
+    "step",
 ]

@@ -24,10 +24,11 @@ __all__ = ["roots"]
 _NEWTON_STEPS = 3
 
 
-def _as_real_coefficients(F, name: str = "F") -> np.ndarray:
+def _as_real_coefficients(F, name: str = "F", allow_zero: bool = False) -> np.ndarray:
     """Validate polynomial coefficients (highest power first) and trim leading zeros.
 
-    Returns a float array, or a complex array if any coefficient is complex.
+    Returns a float array, or a complex array if any coefficient is complex. With
+    ``allow_zero`` an all-zero sequence is accepted and returned as ``[0.0]``.
     """
     expected = "polynomial coefficients in D, highest power first, finite numbers"
     if isinstance(F, (str, bytes)):
@@ -47,6 +48,8 @@ def _as_real_coefficients(F, name: str = "F") -> np.ndarray:
         raise ValueError(f"{name}: expected {expected}; got NaN or infinite coefficients in {F!r}")
     nonzero = np.flatnonzero(arr)
     if nonzero.size == 0:
+        if allow_zero:
+            return np.zeros(1, dtype=arr.dtype)
         raise ValueError(f"{name}: expected {expected} with a non-zero leading term; got all zeros {F!r}")
     arr = arr[nonzero[0]:]
     if np.iscomplexobj(arr) and not np.any(arr.imag):
@@ -55,9 +58,21 @@ def _as_real_coefficients(F, name: str = "F") -> np.ndarray:
 
 
 def _polish(F: np.ndarray, z: np.ndarray, steps: int = _NEWTON_STEPS) -> np.ndarray:
-    """A few Newton steps on the original polynomial; a step is kept only if it reduces |F(z)|."""
+    """A few Newton steps on the original polynomial.
+
+    A step is kept only if it reduces |F(z)| and is small (below 1e-3 of the distance to the
+    nearest other root). Near-multiple roots thus keep their companion-matrix values, whose
+    symmetric functions (sum, products) are accurate to round-off; Newton, which converges
+    only linearly there, would move them unevenly and spoil those sums.
+    """
     dF = np.polyder(F)
     z = z.astype(complex)
+    if z.size > 1:
+        gap = np.abs(z[:, None] - z[None, :])
+        np.fill_diagonal(gap, np.inf)
+        gap = gap.min(axis=1)
+    else:
+        gap = np.full(z.shape, np.inf)
     for _ in range(steps):
         Fz = np.polyval(F, z)
         dFz = np.polyval(dF, z)
@@ -65,7 +80,9 @@ def _polish(F: np.ndarray, z: np.ndarray, steps: int = _NEWTON_STEPS) -> np.ndar
         step = np.zeros_like(z)
         step[ok] = Fz[ok] / dFz[ok]
         znew = z - step
-        better = np.abs(np.polyval(F, znew)) < np.abs(Fz)
+        better = (np.abs(np.polyval(F, znew)) < np.abs(Fz)) & (np.abs(step) <= 1e-3 * gap)
+        if not better.any():
+            break
         z = np.where(better, znew, z)
     return z
 

@@ -1,0 +1,778 @@
+"""Heaviside's expansion theorem: NACA Report 560, "The expansion equation", eqs. (6)-(10).
+
+The response x(t) of ``x = f(D)/F(D) u(t)``, from rest, to an input switched on at t = 0
+(Heaviside's unit function), written as a sum of exponential modes
+
+.. math:: x(t) = \\sum_p e^{pt} \\sum_{j=0}^{m_p - 1} c_{p,j} \\frac{t^j}{j!}, \\qquad t \\ge 0,
+
+over the roots of F(D) = 0 and the exponents of the input. Polynomials in D are coefficient
+sequences, highest power first (``[1, 2, 3]`` is ``D^2 + 2D + 3``, see ``heaviside/__init__.py``);
+sympy polynomials in D are also accepted. Time is in seconds.
+
+Functions
+---------
+step
+    Response to ``A 1(t)``, eq. (6).
+exponential
+    Response to ``A e^{nt}``, n real or complex, eq. (7) (and (7a) for n imaginary).
+sine, cosine
+    Response to ``A sin nt``, ``A cos nt``, eqs. (8), (9), (21), (22).
+expand
+    Response to any sum of exponentials ``sum_k a_k e^{s_k t}``: the one mechanism behind all
+    of the above. Sums of responses (``r1 + r2``, ``2.5 * r``) give eq. (10).
+Response
+    The result: callable ``r(t)``, the expansion ``r.terms``, the per-root parts
+    ``r.components()`` (the separate curves of fig. 6), and superposition.
+
+Method
+------
+Every input is written as ``u(t) = sum_k a_k e^{s_k t}``, so the transform of the response is
+the rational function ``X(s) = f(s)/F(s) sum_k a_k/(s - s_k) = P(s)/prod_i (s - z_i)`` over all
+poles ``z_i`` (the roots of F and the ``s_k``). Its inverse transform is the divided difference
+of ``P(s) e^{st}`` over the poles. The poles are grouped into clusters (relative tolerance,
+see `CLUSTER_RTOL`); an isolated pole gives the ordinary residue, which is the report's term
+``f(lambda)/(lambda F'(lambda)) e^{lambda t}`` of eq. (6); a cluster gives the divided difference
+over its poles of ``h(s) e^{st}`` (h = the rest of X, smooth near the cluster), evaluated by a
+Taylor expansion about the cluster's centre, which reduces to the classical confluent formula
+for exactly repeated poles and stays at round-off when poles nearly merge (Opitz; McCurdy, Ng &
+Parlett 1984; Higham, *Functions of Matrices*, 2008, sec. 10.4).
+
+The forced parts of eqs. (7), (7a) and (8) are printed in the report as ``f(n)/F'(n)``; the
+correct factor is ``f(n)/F(n)``, as in eqs. (21)-(22). This module computes the correct one.
+"""
+
+from __future__ import annotations
+
+import math
+import numbers
+from collections.abc import Iterable, Sequence
+
+import numpy as np
+
+from heaviside.roots import _as_real_coefficients, roots
+
+__all__ = [
+    "CLUSTER_RTOL",
+    "ExpansionError",
+    "Response",
+    "cosine",
+    "expand",
+    "exponential",
+    "sine",
+    "step",
+]
+
+#: Poles closer than ``CLUSTER_RTOL * S`` are grouped into one cluster, where S is the largest
+#: pole modulus but at least 1 s^-1. Residues of poles a distance d apart lose about
+#: ``eps / (d/S)`` of relative accuracy, so outside the tolerance the loss is below ~2e-13.
+CLUSTER_RTOL = 1e-3
+
+#: Cluster expansions (truncated Taylor series) are accurate to round-off for 0 <= t <= HORIZON
+#: seconds at least (see ``Response.t_valid`` for the actual bound).
+HORIZON = 100.0
+
+_EPS = np.finfo(float).eps
+_MAX_TAYLOR = 80
+_MULTIPLE_ROOT_SPREAD = 8.0  # computed m-fold roots spread over about eps**(1/m) * |root|
+
+
+class ExpansionError(ArithmeticError):
+    """The expansion of a real problem gave a non-real result: an internal error, not bad input."""
+
+
+# ----------------------------------------------------------------------------------------
+# Input validation (the API boundary)
+# ----------------------------------------------------------------------------------------
+
+
+def _poly(obj, name: str, allow_zero: bool) -> np.ndarray:
+    """Coefficients of a polynomial in D, highest power first, as a float array."""
+    if isinstance(obj, numbers.Number) and not isinstance(obj, bool):
+        obj = [obj]
+    elif type(obj).__module__.startswith("sympy"):
+        obj = _sympy_coefficients(obj, name)
+    arr = _as_real_coefficients(obj, name, allow_zero=allow_zero)
+    if np.iscomplexobj(arr):
+        raise ValueError(f"{name}: expected real polynomial coefficients in D; got complex ones {obj!r}")
+    return arr
+
+
+def _sympy_coefficients(expr, name: str) -> list:
+    import sympy
+
+    if isinstance(expr, sympy.Poly):
+        poly = expr
+    else:
+        expr = sympy.sympify(expr)
+        symbols = sorted(expr.free_symbols, key=str)
+        if len(symbols) > 1:
+            names = ", ".join(map(str, symbols))
+            raise ValueError(f"{name}: expected a polynomial in one variable D; got {expr} in {names}")
+        if not symbols:
+            return [expr]
+        try:
+            poly = sympy.Poly(expr, symbols[0])
+        except sympy.PolynomialError:
+            raise ValueError(f"{name}: expected a polynomial in D; got {expr}") from None
+    if len(poly.gens) != 1:
+        raise ValueError(f"{name}: expected a polynomial in one variable D; got {poly}")
+    out = []
+    for c in poly.all_coeffs():
+        if not c.is_number:
+            raise ValueError(f"{name}: expected numeric coefficients; got the non-numeric coefficient {c}")
+        out.append(complex(c) if not c.is_real else float(c))
+    return out
+
+
+def _scalar(x, name: str, what: str, allow_complex: bool) -> complex | float:
+    if isinstance(x, bool) or not isinstance(x, (numbers.Number, np.number)):
+        raise ValueError(f"{name}: expected {what}; got {x!r}")
+    try:
+        x = complex(x) if allow_complex else float(x)
+    except TypeError:
+        raise ValueError(f"{name}: expected {what}; got the complex value {x!r}") from None
+    if not np.isfinite(x):
+        raise ValueError(f"{name}: expected {what}; got the non-finite value {x!r}")
+    if allow_complex and x.imag == 0:
+        return x.real
+    return x
+
+
+def _check_proper(f: np.ndarray, F: np.ndarray) -> None:
+    if F.size == 1:
+        raise ValueError(f"F: expected a polynomial in D of degree >= 1; got the constant {F[0]!r}")
+    if np.any(f) and f.size >= F.size:
+        raise ValueError(
+            f"f/F is improper: deg f = {f.size - 1} must be less than deg F = {F.size - 1} "
+            "(the expansion theorem applies to proper operators f(D)/F(D))"
+        )
+
+
+# ----------------------------------------------------------------------------------------
+# The mechanism: clusters of poles and their divided differences
+# ----------------------------------------------------------------------------------------
+
+
+def _clusters(z: np.ndarray) -> list[np.ndarray]:
+    """Group poles into clusters; returns index arrays.
+
+    Poles i, j are linked if ``|z_i - z_j| <= CLUSTER_RTOL * S`` (S = max |z|, at least 1), and
+    any m >= 3 poles lying within ``8 eps**(1/m) S`` of one pole are linked (the spread of a
+    computed m-fold root). Clusters are the connected components.
+    """
+    n = z.size
+    S = max(1.0, float(np.max(np.abs(z)))) if n else 1.0
+    dist = np.abs(z[:, None] - z[None, :])
+    link = dist <= CLUSTER_RTOL * S
+    for m in range(3, n + 1):
+        radius = _MULTIPLE_ROOT_SPREAD * _EPS ** (1.0 / m) * S
+        if radius <= CLUSTER_RTOL * S:
+            continue
+        near = dist <= radius
+        rows = np.flatnonzero(near.sum(axis=1) >= m)
+        for i in rows:
+            idx = np.flatnonzero(near[i])
+            link[np.ix_(idx, idx)] = True
+    if np.count_nonzero(link) == n:  # all poles isolated: the common case
+        return [np.array([i]) for i in range(n)]
+    label = -np.ones(n, dtype=int)
+    groups = []
+    for i in range(n):
+        if label[i] >= 0:
+            continue
+        stack, members = [i], []
+        label[i] = len(groups)
+        while stack:
+            k = stack.pop()
+            members.append(k)
+            for j in np.flatnonzero(link[k] & (label < 0)):
+                label[j] = len(groups)
+                stack.append(j)
+        groups.append(np.sort(np.array(members)))
+    return groups
+
+
+def _taylor_of_polynomial(P: np.ndarray, sigma: complex, K: int) -> np.ndarray:
+    """Taylor coefficients ``P^(k)(sigma)/k!``, k = 0..K, by repeated synthetic division."""
+    out = np.zeros(K + 1, dtype=complex)
+    q = np.asarray(P, dtype=complex)
+    for k in range(min(K + 1, q.size)):
+        acc = np.empty(q.size, dtype=complex)
+        acc[0] = q[0]
+        for i in range(1, q.size):
+            acc[i] = acc[i - 1] * sigma + q[i]
+        out[k] = acc[-1]
+        q = acc[:-1]
+        if q.size == 0:
+            break
+    return out
+
+
+def _cluster_terms(P: np.ndarray, nodes: np.ndarray, others: np.ndarray) -> tuple[complex, np.ndarray, float]:
+    """Divided difference over ``nodes`` of ``h(s) e^{st}``, h = P / prod(s - others).
+
+    Returns ``(sigma, c, t_valid)``: the cluster's centre, the coefficients of
+    ``e^{sigma t} sum_i c_i t^i / i!``, and the time up to which the truncated series holds.
+
+    With ``w`` the nodes shifted by the centre, the divided difference of ``(s - sigma)^k``
+    over them is the complete homogeneous symmetric polynomial ``H_{k-m+1}(w)``; expanding
+    ``h(s) e^{st}`` about sigma gives ``c_i = sum_q H_q(w) h_{q+m-1-i}``. For coincident nodes
+    ``H_q = 0`` for q > 0, and this is the confluent formula ``c_i = h_{m-1-i}``.
+    """
+    m = nodes.size
+    sigma = complex(np.mean(nodes))
+    w = nodes - sigma
+    rho = float(np.max(np.abs(w)))
+    if rho == 0.0:
+        q, t_valid = 0, math.inf
+    else:
+        d_min = float(np.min(np.abs(others - sigma))) if others.size else math.inf
+        ratio = rho / d_min
+        q = 1
+        while q < _MAX_TAYLOR and (
+            ratio ** (q + 1) > _EPS or (rho * HORIZON) ** (q + 1) / math.factorial(q + 1) > _EPS
+        ):
+            q += 1
+        t_valid = (math.factorial(q + 1) * _EPS) ** (1.0 / (q + 1)) / rho
+    K = m - 1 + q
+    g = _taylor_of_polynomial(P, sigma, K)
+    for zj in others:  # divide the series by (s - z_j) = (sigma - z_j) + (s - sigma)
+        d = sigma - zj
+        g[0] /= d
+        for k in range(1, K + 1):
+            g[k] = (g[k] - g[k - 1]) / d
+    H = np.zeros(q + 1, dtype=complex)
+    H[0] = 1.0
+    for wi in w:
+        for k in range(1, q + 1):
+            H[k] += wi * H[k - 1]
+    c = np.zeros(K + 1, dtype=complex)
+    for i in range(K + 1):
+        lo = max(0, i - m + 1)
+        qs = np.arange(lo, q + 1)
+        c[i] = np.dot(H[qs], g[qs + m - 1 - i])
+    return sigma, c, t_valid
+
+
+def _numerator(f: np.ndarray, lead: float, amps: np.ndarray, exps: np.ndarray) -> np.ndarray:
+    """P(s) = f(s)/lead * sum_k a_k prod_{j != k} (s - s_j), highest power first."""
+    total = np.zeros(exps.size, dtype=complex)
+    for k in range(exps.size):
+        total = np.polyadd(total, amps[k] * np.poly(np.delete(exps, k)))
+    return np.polymul(f / lead, total)
+
+
+def expand(f, F, inputs: Iterable[tuple[complex, complex]]) -> Response:
+    """Response of ``f(D)/F(D)`` to ``u = sum_k a_k e^{s_k t}`` switched on at t = 0, eqs. (6)-(10).
+
+    .. math:: x(t) = \\mathcal{L}^{-1}\\Big[\\frac{f(s)}{F(s)} \\sum_k \\frac{a_k}{s - s_k}\\Big]
+              = \\sum_p e^{pt} \\sum_j c_{p,j} \\frac{t^j}{j!}
+
+    Parameters
+    ----------
+    f, F : sequence of float, or sympy polynomial in D
+        Numerator and denominator, highest power first (``[1, 2, 5]`` is ``D^2 + 2D + 5``);
+        deg f < deg F.
+    inputs : iterable of (a_k, s_k)
+        Amplitudes and exponents (1/s) of the input's exponential terms. If the set is
+        closed under conjugation (``(conj a, conj s)`` present for each term), the response is
+        real; otherwise it is complex.
+
+    Returns
+    -------
+    Response
+
+    Raises
+    ------
+    ValueError
+        Bad coefficients in `f` or `F`, an improper f/F, or a non-finite amplitude or exponent.
+    ExpansionError
+        A real problem produced a non-real expansion (an internal error).
+
+    Notes
+    -----
+    See the module docstring for the method: ordinary residues at isolated poles, and a stable
+    Taylor form of the divided difference over clusters of poles (relative tolerance
+    `CLUSTER_RTOL`), valid to round-off for ``0 <= t <= Response.t_valid`` (at least `HORIZON`
+    seconds unless the cluster is wide).
+    """
+    pairs = list(inputs)
+    amps = np.array([_scalar(a, "amplitude", "a finite number", True) for a, _ in pairs], dtype=complex)
+    exps = np.array([_scalar(s, "n", "a finite exponent (1/s)", True) for _, s in pairs], dtype=complex)
+    return _expand(*_validated(f, F), amps, exps)
+
+
+def _is_conjugate_closed(amps: np.ndarray, exps: np.ndarray) -> bool:
+    for a, s in zip(amps, exps, strict=True):
+        hit = (exps == np.conj(s)) & (amps == np.conj(a))
+        if not hit.any():
+            return False
+    return True
+
+
+def _expand(f, F, z, amps, exps) -> Response:
+    """The expansion proper, on validated input."""
+    real = _is_conjugate_closed(amps, exps)
+    if not np.any(f) or exps.size == 0:
+        return Response([], real=real)
+    nodes = np.concatenate([z, exps])
+    from_input = np.concatenate([np.zeros(z.size, bool), np.ones(exps.size, bool)])
+    P = _numerator(f, F[0], amps, exps)
+    groups = _clusters(nodes)
+    terms, t_valid = [], math.inf
+    singles = np.array([g[0] for g in groups if g.size == 1], dtype=int)
+    if singles.size:
+        zs = nodes[singles]
+        diff = zs[:, None] - nodes[None, :]
+        diff[np.arange(singles.size), singles] = 1.0
+        res = np.polyval(P, zs) / np.prod(diff, axis=1)
+        for k, i in enumerate(singles):
+            terms.append(_Term(nodes[i], np.array([res[k]]), "input" if from_input[i] else "root"))
+    for g in groups:
+        if g.size == 1:
+            continue
+        others = np.delete(nodes, g)
+        sigma, c, tv = _cluster_terms(P, nodes[g], others)
+        t_valid = min(t_valid, tv)
+        kind = "input" if from_input[g].all() else ("resonance" if from_input[g].any() else "root")
+        terms.append(_Term(sigma, c, kind, multiplicity=g.size))
+    return Response(terms, real=real, t_valid=t_valid)
+
+
+# ----------------------------------------------------------------------------------------
+# The response
+# ----------------------------------------------------------------------------------------
+
+
+class _Term:
+    """One pole's part ``e^{pt} sum_j c_j t^j/j!`` of an expansion."""
+
+    __slots__ = ("coeffs", "kind", "multiplicity", "pole")
+
+    def __init__(self, pole, coeffs, kind, multiplicity=1):
+        self.pole = complex(pole)
+        self.coeffs = np.asarray(coeffs, dtype=complex)
+        self.kind = kind
+        self.multiplicity = multiplicity
+
+
+def _realify(terms: list[_Term]) -> list[_Term]:
+    """Check that a real problem's expansion is real; make it exactly conjugate-symmetric."""
+    if not terms:
+        return terms
+    scale = max(float(np.max(np.abs(t.coeffs))) for t in terms)
+    tol = 1e-8 * scale + 1e-300
+    S = max(1.0, max(abs(t.pole) for t in terms))
+    out, upper, lower = [], [], []
+    for t in terms:
+        if abs(t.pole.imag) <= 1e-13 * S:
+            if np.max(np.abs(t.coeffs.imag)) > tol:
+                raise ExpansionError(
+                    f"internal error: real pole {t.pole.real!r} has non-real coefficients {t.coeffs}"
+                )
+            out.append(_Term(t.pole.real, t.coeffs.real, t.kind, t.multiplicity))
+        elif t.pole.imag > 0:
+            upper.append(t)
+        else:
+            lower.append(t)
+    if len(upper) != len(lower):
+        raise ExpansionError("internal error: complex poles of a real problem are not in conjugate pairs")
+    for u in upper:
+        k = int(np.argmin([abs(np.conj(u.pole) - w.pole) for w in lower]))
+        w = lower.pop(k)
+        n = max(u.coeffs.size, w.coeffs.size)
+        cu, cw = np.zeros(n, complex), np.zeros(n, complex)
+        cu[: u.coeffs.size], cw[: w.coeffs.size] = u.coeffs, w.coeffs
+        if abs(np.conj(u.pole) - w.pole) > 1e-12 * S or np.max(np.abs(cw - np.conj(cu))) > tol:
+            raise ExpansionError(
+                f"internal error: the terms at {u.pole} and {w.pole} are not complex conjugates"
+            )
+        out.append(u)
+        out.append(_Term(np.conj(u.pole), np.conj(u.coeffs), u.kind, u.multiplicity))
+    return out
+
+
+def _sort_key(t: _Term):
+    return (t.pole.real, t.pole.imag)
+
+
+class Response:
+    """The response x(t) of an operator f(D)/F(D) to an input switched on at t = 0, eqs. (6)-(10).
+
+    ``x(t) = sum_p e^{pt} sum_j c_{p,j} t^j/j!`` for t >= 0, and 0 for t < 0.
+
+    Attributes
+    ----------
+    terms : list of (complex, numpy.ndarray)
+        The expansion: one ``(pole, c)`` pair per pole (or cluster centre), sorted by real part
+        then imaginary part, with ``c[j]`` the coefficient of ``t^j e^{pole t}/j!``. The input's
+        own poles (the steady or forced part, e.g. ``f(0)/F(0) A`` at pole 0 for a step) are
+        included. For a real response, coefficients at real poles are float.
+    real : bool
+        Whether the response is real (real f, F and an input closed under conjugation).
+    t_valid : float
+        The cluster expansions are accurate to round-off for 0 <= t <= t_valid seconds
+        (``inf`` when no poles were clustered or they coincide exactly).
+    label, kind, pole
+        Set on the parts returned by :meth:`components`.
+    """
+
+    def __init__(self, terms: Sequence[_Term], real: bool = True, t_valid: float = math.inf,
+                 label: str = "x(t)", kind: str = "total"):
+        terms = [t for t in terms if np.any(t.coeffs)] or []
+        if real:
+            terms = _realify(terms)
+        self._terms = sorted(terms, key=_sort_key)
+        self.real = real
+        self.t_valid = t_valid
+        self.label = label
+        self.kind = kind
+        self.pole = self._terms[-1].pole if self._terms else None
+        self._compiled = None
+
+    # -- the expansion ---------------------------------------------------------------
+    @property
+    def terms(self) -> list[tuple[complex, np.ndarray]]:
+        """The expansion as ``(pole, coefficients of its t-polynomial)`` pairs (see class doc)."""
+        out = []
+        for t in self._terms:
+            c = t.coeffs.real.copy() if (self.real and t.pole.imag == 0) else t.coeffs.copy()
+            out.append((t.pole, c))
+        return out
+
+    def components(self) -> list[Response]:
+        """The real per-root parts that sum to the response: the separate curves of fig. 6.
+
+        Returns
+        -------
+        list of Response
+            One part per real root, one per conjugate pair (both poles together), one per
+            resonance (a root that is also an input exponent), and one for the input's own poles
+            (the steady or forced part), in that order, each sorted by pole. Each part has
+            ``.label`` (e.g. ``'λ = -3.413'``, ``'λ = -0.290 ± 1.761i'``, ``'forced'``),
+            ``.kind`` (``'root'``, ``'pair'``, ``'resonance'``, ``'forced'``) and ``.pole``
+            (the root; for a pair the one with positive imaginary part; None for the forced part).
+        """
+        roots_, forced = [], []
+        for t in self._terms:
+            if t.kind == "input":
+                forced.append(t)
+            elif not self.real or t.pole.imag == 0:
+                roots_.append([t])
+            elif t.pole.imag > 0:
+                mate = next(u for u in self._terms if u.pole == np.conj(t.pole) and u.kind == t.kind)
+                roots_.append([t, mate])
+        parts = []
+        for group in sorted(roots_, key=lambda g: (g[0].kind == "resonance", _sort_key(g[0]))):
+            p = group[0].pole
+            if len(group) == 2:
+                label, kind = f"λ = {p.real:.4g} ± {p.imag:.4g}i", "pair"
+            else:
+                label = f"λ = {_fmt(p)}"
+                kind = "root"
+            if group[0].kind == "resonance":
+                kind = "resonance"
+                label += " (resonance)"
+            r = Response(group, real=self.real, t_valid=self.t_valid, label=label, kind=kind)
+            r.pole = p
+            parts.append(r)
+        if forced:
+            r = Response(forced, real=self.real, t_valid=self.t_valid, label="forced", kind="forced")
+            r.pole = None
+            parts.append(r)
+        return parts
+
+    # -- evaluation ------------------------------------------------------------------
+    def _compile(self):
+        """Precompute real-arithmetic forms: one exp per real pole, one exp and cos/sin per pair."""
+        const = 0.0
+        rp, rc, pa, pb, pr, pi, poly = [], [], [], [], [], [], []
+        for t in self._terms:
+            p, c = t.pole, t.coeffs
+            if self.real and p.imag < 0:
+                continue  # the conjugate of an upper term, accounted for as 2 Re
+            if c.size == 1 and p == 0:
+                const += c[0].real if self.real else c[0]
+            elif c.size == 1 and self.real and p.imag == 0:
+                rp.append(p.real)
+                rc.append(c[0].real)
+            elif c.size == 1 and self.real:
+                pa.append(p.real)
+                pb.append(p.imag)
+                pr.append(2 * c[0].real)
+                pi.append(-2 * c[0].imag)
+            else:
+                poly.append((p, c / np.array([math.factorial(j) for j in range(c.size)])))
+        self._compiled = (const, np.array(rp), np.array(rc), np.array(pa), np.array(pb),
+                          np.array(pr), np.array(pi), poly)
+
+    def __call__(self, t):
+        """Evaluate x(t) (0 for t < 0): a float ndarray of t's shape, a float for a scalar t.
+
+        Complex-valued for a complex response (complex n or amplitude in :func:`exponential`).
+        """
+        if self._compiled is None:
+            self._compile()
+        const, rp, rc, pa, pb, pr, pi, poly = self._compiled
+        tt = np.asarray(t, dtype=float)
+        scalar = tt.ndim == 0
+        tt = np.atleast_1d(tt)
+        neg = tt < 0
+        anyneg = bool(neg.any())
+        if anyneg:
+            tt = np.where(neg, 0.0, tt)
+        x = np.full(tt.shape, const, dtype=float if self.real else complex)
+        buf = np.empty(tt.shape)
+        for p, c in zip(rp, rc, strict=True):
+            np.multiply(tt, p, out=buf)
+            np.exp(buf, out=buf)
+            buf *= c
+            x += buf
+        if pa.size:
+            ang = np.empty(tt.shape)
+            tmp = np.empty(tt.shape)
+            for a, b, cr, ci in zip(pa, pb, pr, pi, strict=True):
+                np.multiply(tt, b, out=ang)
+                np.cos(ang, out=tmp)
+                tmp *= cr
+                np.sin(ang, out=ang)
+                ang *= ci
+                tmp += ang
+                np.multiply(tt, a, out=buf)
+                np.exp(buf, out=buf)
+                tmp *= buf
+                x += tmp
+        for p, c in poly:
+            acc = np.full(tt.shape, c[-1], dtype=complex)
+            for cj in c[-2::-1]:
+                acc = acc * tt + cj
+            val = acc * np.exp(p * tt)
+            if self.real:
+                x += 2 * val.real if p.imag > 0 else val.real
+            else:
+                x += val
+        if anyneg:
+            x[neg] = 0
+        return x[0].item() if scalar else x
+
+    # -- superposition, eq. (10) -------------------------------------------------------
+    def _combine(self, other: Response, sign: float) -> Response:
+        if not isinstance(other, Response):
+            return NotImplemented
+        merged: dict[complex, _Term] = {}
+        for src, s in ((self, 1.0), (other, sign)):
+            for t in src._terms:
+                if t.pole in merged:
+                    m = merged[t.pole]
+                    n = max(m.coeffs.size, t.coeffs.size)
+                    c = np.zeros(n, complex)
+                    c[: m.coeffs.size] += m.coeffs
+                    c[: t.coeffs.size] += s * t.coeffs
+                    kind = m.kind if m.kind == t.kind else "resonance"
+                    merged[t.pole] = _Term(t.pole, c, kind, max(m.multiplicity, t.multiplicity))
+                else:
+                    merged[t.pole] = _Term(t.pole, s * t.coeffs, t.kind, t.multiplicity)
+        return Response(list(merged.values()), real=self.real and other.real,
+                        t_valid=min(self.t_valid, other.t_valid))
+
+    def __add__(self, other):
+        return self._combine(other, 1.0)
+
+    def __sub__(self, other):
+        return self._combine(other, -1.0)
+
+    def __mul__(self, k):
+        if isinstance(k, bool) or not isinstance(k, (numbers.Number, np.number)):
+            return NotImplemented
+        k = _scalar(k, "k", "a finite number", True)
+        real = self.real and not isinstance(k, complex)
+        return Response([_Term(t.pole, k * t.coeffs, t.kind, t.multiplicity) for t in self._terms],
+                        real=real, t_valid=self.t_valid, label=self.label, kind=self.kind)
+
+    __rmul__ = __mul__
+
+    def __truediv__(self, k):
+        if isinstance(k, bool) or not isinstance(k, (numbers.Number, np.number)) or k == 0:
+            return NotImplemented
+        return self * (1 / k)
+
+    def __neg__(self):
+        return self * -1.0
+
+    # -- display ---------------------------------------------------------------------
+    def _term_strings(self, latex: bool):
+        out = []
+        for t in self._terms:
+            if self.real and t.pole.imag < 0:
+                continue
+            poly = " + ".join(
+                _fmt(c if not self.real or t.pole.imag != 0 else c.real)
+                + ("" if j == 0 else (f" t^{{{j}}}/{math.factorial(j)}" if latex else f" t^{j}/{j}!"))
+                for j, c in enumerate(t.coeffs)
+            )
+            poly = f"({poly})" if t.coeffs.size > 1 or t.coeffs[0].imag else poly
+            ex = "" if t.pole == 0 else (f" e^{{{_fmt(t.pole)} t}}" if latex else f" exp({_fmt(t.pole)} t)")
+            s = f"{poly}{ex}"
+            if self.real and t.pole.imag > 0:
+                s = (r"2\,\mathrm{Re}[" if latex else "2 Re[") + s + "]"
+            out.append(s)
+        return out
+
+    def __repr__(self):
+        body = " + ".join(self._term_strings(False)) or "0"
+        return f"Response({self.label} = {body})"
+
+    def _repr_latex_(self):
+        body = " + ".join(self._term_strings(True)) or "0"
+        return f"$x(t) = {body}$"
+
+
+def _fmt(z) -> str:
+    z = complex(z)
+    if z.imag == 0:
+        return f"{z.real:.4g}"
+    return f"({z.real:.4g}{z.imag:+.4g}i)"
+
+
+# ----------------------------------------------------------------------------------------
+# The report's inputs
+# ----------------------------------------------------------------------------------------
+
+
+def step(f, F, amplitude: float = 1.0) -> Response:
+    """Response of f(D)/F(D) to a step ``A 1(t)``, by the expansion theorem, eq. (6).
+
+    .. math:: \\frac{f(D)}{F(D)} A = A\\Big[\\frac{f(0)}{F(0)}
+              + \\sum_\\lambda \\frac{f(\\lambda)}{\\lambda F'(\\lambda)} e^{\\lambda t}\\Big]
+
+    Parameters
+    ----------
+    f, F : sequence of float, or sympy polynomial in D
+        Highest power first (``[1, 2, 5]`` is ``D^2 + 2D + 5``); deg f < deg F.
+    amplitude : float
+        A, the size of the step (e.g. L0 in rad/s^2).
+
+    Returns
+    -------
+    Response
+        Real. Its pole 0 carries the steady part ``A f(0)/F(0)``; repeated roots and a root at 0
+        (where eq. (6) fails) give polynomial-in-t terms.
+
+    Raises
+    ------
+    ValueError
+        Bad `f`, `F` (see :func:`expand`) or a non-finite `amplitude`.
+
+    Examples
+    --------
+    >>> r = step([1], [1, 1])          # 1/(D + 1): x = 1 - e^{-t}
+    >>> round(r(1.0), 12) == round(1 - math.exp(-1), 12)
+    True
+    """
+    A = _scalar(amplitude, "amplitude", "a finite real number", False)
+    return _expand(*_validated(f, F), np.array([A], complex), np.array([0j]))
+
+
+def exponential(f, F, n, amplitude=1.0) -> Response:
+    """Response of f(D)/F(D) to ``A e^{nt}``, eq. (7) (eq. (7a) for n = i n').
+
+    .. math:: \\frac{f(D)}{F(D)} A e^{nt} = A\\Big[\\frac{f(n)}{F(n)} e^{nt}
+              + \\sum_\\lambda \\frac{f(\\lambda)}{(\\lambda - n) F'(\\lambda)} e^{\\lambda t}\\Big]
+
+    (the report prints ``F'(n)`` in the first term; ``F(n)`` is right, cf. eqs. (21)-(22)).
+
+    Parameters
+    ----------
+    f, F : sequence of float, or sympy polynomial in D
+        Highest power first; deg f < deg F.
+    n : float or complex
+        Exponent, 1/s. If n is a root of F (resonance) the response has a ``t e^{nt}`` term.
+    amplitude : float or complex
+        A. With complex n or A the response is complex-valued.
+
+    Returns
+    -------
+    Response
+
+    Raises
+    ------
+    ValueError
+        Bad `f`, `F`, a non-finite `n` or `amplitude`.
+    """
+    n = _scalar(n, "n", "a finite real or complex exponent (1/s)", True)
+    A = _scalar(amplitude, "amplitude", "a finite number", True)
+    return _expand(*_validated(f, F), np.array([A], complex), np.array([n], complex))
+
+
+def sine(f, F, n, amplitude: float = 1.0) -> Response:
+    """Response of f(D)/F(D) to ``A sin nt``, eqs. (8) and (21).
+
+    .. math:: \\frac{f(D)}{F(D)} A\\sin nt = A\\Big[a \\sin nt + b \\cos nt
+              + \\sum_\\lambda \\frac{n}{\\lambda^2 + n^2}\\frac{f(\\lambda)}{F'(\\lambda)}
+              e^{\\lambda t}\\Big], \\quad a + ib = \\frac{f(in)}{F(in)}
+
+    Written as ``A/(2i) (e^{int} - e^{-int})`` and expanded by :func:`expand`.
+
+    Parameters
+    ----------
+    f, F : sequence of float, or sympy polynomial in D
+        Highest power first; deg f < deg F.
+    n : float
+        Circular frequency, rad/s. If ``in`` is a root of F (resonance) the response grows
+        like ``t cos nt``.
+    amplitude : float
+        A.
+
+    Returns
+    -------
+    Response
+        Real.
+
+    Raises
+    ------
+    ValueError
+        Bad `f`, `F`, a non-real or non-finite `n`, or a non-finite `amplitude`.
+    """
+    n = _scalar(n, "n", "a finite real frequency (rad/s)", False)
+    A = _scalar(amplitude, "amplitude", "a finite real number", False)
+    return _expand(*_validated(f, F), np.array([-0.5j * A, 0.5j * A]), np.array([1j * n, -1j * n]))
+
+
+def cosine(f, F, n, amplitude: float = 1.0) -> Response:
+    """Response of f(D)/F(D) to ``A cos nt``, eqs. (9) and (22).
+
+    .. math:: \\frac{f(D)}{F(D)} A\\cos nt = A\\Big[a \\cos nt - b \\sin nt
+              + \\sum_\\lambda \\frac{\\lambda}{\\lambda^2 + n^2}\\frac{f(\\lambda)}{F'(\\lambda)}
+              e^{\\lambda t}\\Big], \\quad a + ib = \\frac{f(in)}{F(in)}
+
+    Written as ``A/2 (e^{int} + e^{-int})`` and expanded by :func:`expand`.
+
+    Parameters
+    ----------
+    f, F : sequence of float, or sympy polynomial in D
+        Highest power first; deg f < deg F.
+    n : float
+        Circular frequency, rad/s.
+    amplitude : float
+        A.
+
+    Returns
+    -------
+    Response
+        Real.
+
+    Raises
+    ------
+    ValueError
+        Bad `f`, `F`, a non-real or non-finite `n`, or a non-finite `amplitude`.
+    """
+    n = _scalar(n, "n", "a finite real frequency (rad/s)", False)
+    A = _scalar(amplitude, "amplitude", "a finite real number", False)
+    return _expand(*_validated(f, F), np.array([0.5 * A, 0.5 * A], complex), np.array([1j * n, -1j * n]))
+
+
+def _validated(f, F):
+    f = _poly(f, "f", allow_zero=True)
+    F = _poly(F, "F", allow_zero=False)
+    _check_proper(f, F)
+    return f, F, roots(F)

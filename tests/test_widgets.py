@@ -1,0 +1,123 @@
+"""The shared panel machinery (heaviside.widgets) and the exercises' self-checks."""
+
+import base64
+
+import numpy as np
+import pytest
+
+from heaviside import exercises, widgets
+
+
+def decay_panel():
+    """A small panel: x = exp(-a t), singular (by decree) at a = 0."""
+    fig, ax = widgets.live_figure()
+    t = np.linspace(0.0, 5.0, 50)
+    (line,) = ax.plot(t, np.exp(-t))
+
+    def update(values):
+        if values["a"] == 0:
+            raise widgets.PanelMessage("a = 0: no decay to show")
+        line.set_ydata(np.exp(-values["a"] * t))
+        return f"a = {values['a']:.2f}"
+
+    panel = widgets.Panel("decay", {"a": widgets.slider("$a$", 1.0, 0.0, 3.0, 0.1, unit="1/s")}, fig, update)
+    return panel, line
+
+
+def test_panel_runs_the_update_at_construction():
+    panel, _ = decay_panel()
+    assert panel.readout.value == "a = 1.00"
+    assert panel.message is None
+
+
+def test_moving_a_control_updates_artists_in_place():
+    panel, line = decay_panel()
+    panel.controls["a"].value = 2.0
+    assert panel.readout.value == "a = 2.00"
+    np.testing.assert_allclose(line.get_ydata()[-1], np.exp(-10.0))
+    assert list(panel.figure.axes[0].lines) == [line]  # the same artist, not a new plot
+
+
+def test_singular_setting_shows_a_message_and_keeps_the_last_figure():
+    panel, line = decay_panel()
+    panel.set(a=2.0)
+    before = np.array(line.get_ydata())
+    panel.set(a=0.0)
+    assert panel.message == "a = 0: no decay to show"
+    assert "no decay to show" in panel.readout.value
+    np.testing.assert_array_equal(line.get_ydata(), before)
+    panel.set(a=1.5)
+    assert panel.message is None and panel.readout.value == "a = 1.50"
+
+
+def test_a_bug_in_the_update_is_raised_and_shown():
+    fig, _ = widgets.live_figure()
+
+    def update(values):
+        if values["a"] > 2:
+            raise ZeroDivisionError("bug")
+        return "ok"
+
+    panel = widgets.Panel("buggy", {"a": widgets.slider("$a$", 1.0, 0.0, 3.0, 0.1)}, fig, update)
+    with pytest.raises(ZeroDivisionError):
+        panel.set(a=2.5)
+    assert "ZeroDivisionError" in "".join(item["text"] for item in panel.errors.outputs)
+
+
+def test_set_rejects_unknown_controls():
+    panel, _ = decay_panel()
+    with pytest.raises(ValueError, match=r"no control named \['b'\]; has \['a'\]"):
+        panel.set(b=1.0)
+
+
+def test_display_bundle_has_a_fixed_text_and_a_png_for_static_readers():
+    panel, _ = decay_panel()
+    bundle = panel._repr_mimebundle_()
+    assert bundle["text/plain"] == "[interactive panel: decay]"
+    assert base64.b64decode(bundle["image/png"])[:8] == b"\x89PNG\r\n\x1a\n"
+    assert "application/vnd.jupyter.widget-view+json" in bundle
+
+
+def test_slider_rejects_a_start_outside_its_range():
+    with pytest.raises(ValueError, match=r"slider '\$a\$': value 5 is outside \[0, 3\]"):
+        widgets.slider("$a$", 5, 0, 3, 0.1)
+
+
+def test_panel_needs_a_control():
+    fig, _ = widgets.live_figure()
+    with pytest.raises(ValueError, match="needs at least one control"):
+        widgets.Panel("empty", {}, fig, lambda values: "")
+
+
+def test_check_number_says_right_within_tolerance(capsys):
+    assert exercises.check_number(1.01, 1.0, rel_tol=0.02, hint="h")
+    assert capsys.readouterr().out == "Right.\n"
+
+
+def test_check_number_gives_the_hint_not_the_answer(capsys):
+    assert not exercises.check_number(1.5, 1.2345, hint="Look at F(0).")
+    out = capsys.readouterr().out
+    assert out == "Not yet. Look at F(0).\n"
+    assert "1.2345" not in out
+
+
+@pytest.mark.parametrize("answer", [..., None], ids=["ellipsis", "None"])
+def test_check_number_waits_for_an_answer(capsys, answer):
+    assert not exercises.check_number(answer, 1.0)
+    assert capsys.readouterr().out.startswith("No answer yet")
+
+
+def test_check_number_rejects_text(capsys):
+    assert not exercises.check_number("two", 2.0)
+    assert capsys.readouterr().out.startswith("Not a number: got 'two'")
+
+
+def test_check_numbers_accepts_any_order(capsys):
+    assert exercises.check_numbers([2 + 1j, -1.0, 2 - 1j], [-1.0, 2 - 1j, 2 + 1j])
+    assert not exercises.check_numbers([2 + 1j, 2 + 1j, -1.0], [-1.0, 2 - 1j, 2 + 1j], hint="pairs")
+    assert capsys.readouterr().out == "Right.\nNot yet. pairs\n"
+
+
+def test_check_numbers_wants_the_right_count(capsys):
+    assert not exercises.check_numbers([1.0], [1.0, 2.0])
+    assert capsys.readouterr().out.startswith("Expected a list of 2 numbers")

@@ -1,0 +1,87 @@
+"""Tables for the notebooks: the airplane's data, comparisons with the report's printed numbers.
+
+A :class:`Table` displays as Markdown in Jupyter and as aligned plain text elsewhere; both
+forms are deterministic, so nbval can compare the cells that print the report's numbers.
+
+Public API
+----------
+Table
+    Headers + rows of already formatted cells (format numbers before, e.g. ``f"{x:.4f}"``).
+airplane_characteristics
+    The report's "Characteristics of typical airplane" as a Table, read from the data file.
+derivative_table
+    The report's stability-derivative table as a Table, read from the data file.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+from heaviside.airplane import Airplane
+
+__all__ = ["Table", "airplane_characteristics", "derivative_table"]
+
+
+@dataclass(frozen=True)
+class Table:
+    """A table of text cells with a header row and an optional caption."""
+
+    headers: Sequence[str]
+    rows: Sequence[Sequence[str]]
+    caption: str = ""
+
+    def __post_init__(self):
+        for number, row in enumerate(self.rows):
+            if len(row) != len(self.headers):
+                raise ValueError(f"Table: row {number} has {len(row)} cells, "
+                                 f"the header has {len(self.headers)}")
+
+    def _repr_markdown_(self) -> str:
+        lines = ["| " + " | ".join(self.headers) + " |", "|" + "---|" * len(self.headers)]
+        lines += ["| " + " | ".join(str(cell) for cell in row) + " |" for row in self.rows]
+        if self.caption:
+            lines += ["", f"*{self.caption}*"]
+        return "\n".join(lines)
+
+    def __repr__(self) -> str:
+        cells = [list(self.headers), *[[str(cell) for cell in row] for row in self.rows]]
+        widths = [max(len(row[column]) for row in cells) for column in range(len(self.headers))]
+        lines = ["  ".join(cell.ljust(width) for cell, width in zip(row, widths, strict=True)).rstrip()
+                 for row in cells]
+        lines.insert(1, "  ".join("-" * width for width in widths))
+        return "\n".join(([self.caption] if self.caption else []) + lines)
+
+
+def airplane_characteristics(plane: Airplane) -> Table:
+    """The report's "Characteristics of typical airplane" (and the constants it leaves unstated)."""
+    mass = plane.gross_weight / plane.g
+    rows = [
+        ("Type", plane.type, ""),
+        ("Gross weight", f"{plane.gross_weight:,.0f}", "lb"),
+        ("Wing span b", f"{plane.wing_span:g}", "ft"),
+        ("Wing area S", f"{plane.wing_area:g}", "ft²"),
+        ("Aspect ratio", f"{plane.aspect_ratio:g}", ""),
+        ("Dihedral", f"{plane.dihedral_deg:g}", "deg"),
+        ("m k_x² (rolling inertia)", f"{plane.mk_x2:,.0f}", "slug ft²"),
+        ("m k_z² (yawing inertia)", f"{plane.mk_z2:,.0f}", "slug ft²"),
+        ("g (not printed; needed by (35a))", f"{plane.g:g}", "ft/s²"),
+        ("Air density ρ (not printed; standard)", f"{plane.air_density:g}", "slug/ft³"),
+        ("Mass m = W/g (derived)", f"{mass:.2f}", "slug"),
+        ("Radius of gyration k_x (derived)", f"{(plane.mk_x2 / mass) ** 0.5:.2f}", "ft"),
+        ("Radius of gyration k_z (derived)", f"{(plane.mk_z2 / mass) ** 0.5:.2f}", "ft"),
+    ]
+    return Table(("Quantity", "Value", "Unit"), rows, caption=f"From {plane.source.name}")
+
+
+def derivative_table(plane: Airplane) -> Table:
+    """The report's table of lateral stability derivatives, columns as decoded in the data file."""
+    rows = [
+        (f"{d.U0:g}", f"{d.C_L:g}" + (" (flaps down)" if d.flaps_down else ""),
+         f"{d.L_p:.2f}", f"{d.L_r:.2f}", f"{d.U0 * d.L_v:.2f}",
+         f"{d.N_p:.3f}", f"{d.N_r:.3f}", f"{d.U0 * d.N_v:.2f}")
+        for d in plane.table
+    ]
+    headers = ("U0 (ft/s)", "C_L", "L_p (1/s)", "L_r (1/s)", "U0·L_v (1/s²)", "N_p (1/s)", "N_r (1/s)",
+               "U0·N_v (1/s²)")
+    return Table(headers, rows, caption=f"Lateral stability derivatives, from {plane.source.name}")

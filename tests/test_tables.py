@@ -1,0 +1,30 @@
+"""Tables shown by the notebooks (heaviside.tables)."""
+
+import pytest
+
+import heaviside as hv
+from heaviside import tables
+
+
+def test_table_renders_markdown_and_aligned_text():
+    table = tables.Table(("x", "value"), [("a", "1.00"), ("bbb", "-2.50")], caption="demo")
+    assert table._repr_markdown_() == "| x | value |\n|---|---|\n| a | 1.00 |\n| bbb | -2.50 |\n\n*demo*"
+    assert repr(table) == "demo\nx    value\n---  -----\na    1.00\nbbb  -2.50"
+
+
+def test_table_rejects_ragged_rows():
+    with pytest.raises(ValueError, match="row 1 has 1 cells, the header has 2"):
+        tables.Table(("x", "y"), [("1", "2"), ("3",)])
+
+
+def test_derivative_table_is_read_from_the_data_file():
+    table = tables.derivative_table(hv.load_airplane())
+    assert [row[0] for row in table.rows] == ["150", "88.5", "66"]
+    assert table.rows[1][2:] == ("-3.23", "1.88", "-1.11", "-0.301", "-0.663", "2.04")
+    assert table.rows[2][1] == "1.8 (flaps down)"
+
+
+def test_characteristics_derive_the_radius_of_gyration():
+    rows = {row[0]: row[1] for row in tables.airplane_characteristics(hv.load_airplane()).rows}
+    assert rows["Mass m = W/g (derived)"] == f"{1600 / 32.2:.2f}"
+    assert rows["Radius of gyration k_x (derived)"] == f"{(1216 / (1600 / 32.2)) ** 0.5:.2f}"

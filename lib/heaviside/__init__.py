@@ -14,6 +14,9 @@ Modules
 -------
 airplane
     The report's airplane, read from ``data/airplane_1600lb.yaml`` (eqs. (30)-(31)).
+operators
+    Equations of motion in D, Cramer's rule, F(D) and f(D) (eqs. (2)-(5), (30)-(35), (51)-(53),
+    (58)-(69)).
 plots, widgets
     Figure style and the interactive-panel machinery shared by the notebooks.
 """
@@ -35,6 +38,17 @@ from heaviside.expansion import (
     sine,
     step,
 )
+from heaviside.operators import (
+    cramer,
+    lateral_equations,
+    lateral_state_space,
+    pure_roll_rate,
+    roll_rate_numerators,
+    sideslip_turn_equations,
+    sideslip_turn_operators,
+    stability_quartic,
+    unit_function,
+)
 
 __all__ = [
     "CLUSTER_RTOL",
@@ -45,9 +59,18 @@ __all__ = [
     "LateralDerivatives",
     "Response",
     "cosine",
+    "cramer",
     "expand",
     "exponential",
+    "lateral_equations",
+    "lateral_state_space",
     "load_airplane",
+    "pure_roll_rate",
+    "roll_rate_numerators",
+    "sideslip_turn_equations",
+    "sideslip_turn_operators",
     "sine",
+    "stability_quartic",
     "step",
+    "unit_function",
 ]

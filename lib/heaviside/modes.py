@@ -1,0 +1,236 @@
+"""The modes of motion named by the roots of the stability equation F(D) = 0, NACA Report 560 eq. (6).
+
+The report calls F(D) = 0 "the stability equation": each real root lambda contributes a term
+e^{lambda t} (a subsidence if lambda < 0, a divergence if lambda > 0) and each conjugate pair
+a +- ib an oscillation e^{at} cos(bt + theta). Example I (eqs. (37)-(39)) reads its four roots as
+the rolling subsidence, the spiral mode and the lateral oscillation; this module does that
+naming robustly, so a slider panel can name the roots while they move (real roots merging
+into a pair, a root crossing zero).
+
+Roots follow the package convention (see ``heaviside/__init__.py``): complex numbers, real
+roots with imaginary part 0, conjugate pairs exact.
+
+Public API
+----------
+Mode
+    One mode: its root(s), time to half or double amplitude, period, damping ratio.
+mode_of
+    The :class:`Mode` of one real root or of one root of a conjugate pair.
+modes
+    The modes of any set of roots, named by kind (subsidence, divergence, oscillation, neutral).
+lateral_modes
+    The modes of the four roots of the lateral stability quartic (35), named as the report
+    names them: rolling subsidence, spiral, lateral oscillation.
+"""
+
+from __future__ import annotations
+
+import math
+import numbers
+from dataclasses import dataclass
+
+import numpy as np
+
+__all__ = ["Mode", "lateral_modes", "mode_of", "modes"]
+
+_LN2 = math.log(2.0)
+# A real part below this (absolute, 1/s) is "neutral": neither halving nor doubling. It is
+# round-off level for the report's roots, which are of order 0.1 to 10 per second.
+NEUTRAL_TOLERANCE = 1e-12
+# An imaginary part at or below this, relative to |lambda|, makes a root real.
+REAL_TOLERANCE = 1e-12
+
+
+@dataclass(frozen=True)
+class Mode:
+    """One mode of motion: a real root, or a conjugate pair represented by its upper root.
+
+    Attributes
+    ----------
+    name : str
+        E.g. "rolling subsidence", "spiral", "lateral oscillation", or by kind: "subsidence",
+        "divergence", "oscillation", "neutral".
+    roots : tuple of complex
+        The root, or the pair ``(a + ib, a - ib)``.
+    stability : str
+        "stable" (real part < 0), "divergent" (> 0) or "neutral" (= 0).
+    time_to_half, time_to_double : float or None
+        ``ln 2 / |a|`` in s, for a stable or divergent mode respectively; None otherwise.
+    period : float or None
+        ``2 pi / b`` in s for an oscillation; None for a real root.
+    damping_ratio : float or None
+        ``-a / |lambda|`` for an oscillation (negative if it grows); None for a real root.
+    """
+
+    name: str
+    roots: tuple[complex, ...]
+    stability: str
+    time_to_half: float | None
+    time_to_double: float | None
+    period: float | None
+    damping_ratio: float | None
+
+    @property
+    def is_oscillation(self) -> bool:
+        """True for a conjugate pair."""
+        return len(self.roots) == 2
+
+    def describe(self) -> str:
+        """A one-line description, e.g. "spiral: lambda = +0.104, divergent, doubles in 6.67 s"."""
+        root = self.roots[0]
+        if self.is_oscillation:
+            where = f"λ = {root.real:+.3f} ± {abs(root.imag):.3f}i"
+            shape = f", period {self.period:.2f} s, damping ratio {self.damping_ratio:.3f}"
+        else:
+            where, shape = f"λ = {root.real:+.3f}", ""
+        if self.stability == "stable":
+            growth = f"halves in {self.time_to_half:.3g} s"
+        elif self.stability == "divergent":
+            growth = f"doubles in {self.time_to_double:.3g} s"
+        else:
+            growth = "neither halves nor doubles"
+        return f"{self.name}: {where}, {self.stability}, {growth}{shape}"
+
+
+def _as_root(value, name: str) -> complex:
+    if isinstance(value, (bool, np.bool_)) or not isinstance(value, (numbers.Number, np.number)):
+        raise ValueError(f"{name}: expected a complex or real number, got {value!r}")
+    root = complex(value)
+    if not (math.isfinite(root.real) and math.isfinite(root.imag)):
+        raise ValueError(f"{name}: expected a finite number, got {value!r}")
+    return root
+
+
+def _is_real(root: complex) -> bool:
+    return abs(root.imag) <= REAL_TOLERANCE * max(abs(root), 1.0)
+
+
+def mode_of(root, name: str | None = None) -> Mode:
+    """The mode of a root of F(D) = 0: the e^{lambda t} term of the expansion (6).
+
+    .. math:: t_{1/2} = \\frac{\\ln 2}{-a}, \\quad t_{2} = \\frac{\\ln 2}{a}, \\quad
+              T = \\frac{2\\pi}{b}, \\quad \\zeta = \\frac{-a}{|\\lambda|}
+              \\qquad (\\lambda = a \\pm ib)
+
+    Parameters
+    ----------
+    root : complex
+        A real root, or either root of a conjugate pair (the pair is formed from it).
+    name : str, optional
+        The mode's name; by default its kind: "subsidence", "divergence", "oscillation" or
+        "neutral" (a real part of 0, within ``NEUTRAL_TOLERANCE``).
+
+    Returns
+    -------
+    Mode
+
+    Raises
+    ------
+    ValueError
+        If ``root`` is not a finite number.
+
+    Examples
+    --------
+    >>> round(mode_of(-3.4134).time_to_half, 3)     # Example I's rolling subsidence, (37)
+    0.203
+    """
+    root = _as_root(root, "root")
+    a = root.real
+    if abs(a) <= NEUTRAL_TOLERANCE:
+        stability, half, double = "neutral", None, None
+    elif a < 0:
+        stability, half, double = "stable", _LN2 / -a, None
+    else:
+        stability, half, double = "divergent", None, _LN2 / a
+    if _is_real(root):
+        roots, period, zeta = (complex(a, 0.0),), None, None
+        kind = {"stable": "subsidence", "divergent": "divergence", "neutral": "neutral"}[stability]
+    else:
+        b = abs(root.imag)
+        roots, period, zeta = (complex(a, b), complex(a, -b)), 2 * math.pi / b, -a / abs(root)
+        kind = "oscillation"
+    return Mode(name or kind, roots, stability, half, double, period, zeta)
+
+
+def _split(roots) -> tuple[list[complex], list[complex]]:
+    """Real roots and upper roots of conjugate pairs; each pair's lower root is dropped."""
+    try:
+        values = [_as_root(value, f"roots[{i}]") for i, value in enumerate(roots)]
+    except TypeError:
+        raise ValueError(f"roots: expected a sequence of numbers, got {roots!r}") from None
+    real = [complex(z.real, 0.0) for z in values if _is_real(z)]
+    upper = [z for z in values if not _is_real(z) and z.imag > 0]
+    lower = [z for z in values if not _is_real(z) and z.imag < 0]
+    for z in upper:
+        if not lower:
+            raise ValueError(f"roots: {z} has no conjugate in {roots!r}; expected the roots of a "
+                             f"real polynomial")
+        lower.remove(min(lower, key=lambda w, z=z: abs(w - z.conjugate())))
+    if lower:
+        raise ValueError(f"roots: {lower[0]} has no conjugate in {roots!r}; expected the roots of a "
+                         f"real polynomial")
+    return real, upper
+
+
+def modes(roots) -> list[Mode]:
+    """The modes of the roots of a real polynomial F(D) = 0, named by kind, eq. (6).
+
+    Parameters
+    ----------
+    roots : sequence of complex
+        Roots of a real polynomial (complex roots in conjugate pairs), e.g. from ``hv.roots``.
+
+    Returns
+    -------
+    list of Mode
+        One per real root and one per conjugate pair, sorted by real part, then imaginary part.
+
+    Raises
+    ------
+    ValueError
+        If an entry is not a finite number or a complex root has no conjugate.
+    """
+    real, upper = _split(roots)
+    found = [mode_of(z) for z in real + upper]
+    return sorted(found, key=lambda mode: (mode.roots[0].real, mode.roots[0].imag))
+
+
+def lateral_modes(roots) -> list[Mode]:
+    """The modes of the lateral stability quartic (35), named as Example I names them (37)-(39).
+
+    The usual case is two real roots and a pair: the real root of larger magnitude is the
+    **rolling subsidence**, the smaller the **spiral** mode, the pair the **lateral
+    oscillation**. While derivatives move, the roots may regroup, and the names follow:
+
+    * four real roots (the oscillation overdamped): largest magnitude rolling, smallest
+      spiral, the two middle ones "lateral oscillation (overdamped)";
+    * two pairs (rolling and spiral merged into one oscillation): the pair of higher frequency
+      is the lateral oscillation, the other the "roll-spiral oscillation".
+
+    Parameters
+    ----------
+    roots : sequence of complex
+        The four roots of F(D) = 0 (35), e.g. from ``hv.roots``.
+
+    Returns
+    -------
+    list of Mode
+        Rolling first, then spiral, then the oscillation(s) — the order of Example I.
+
+    Raises
+    ------
+    ValueError
+        If there are not four roots, an entry is not a finite number, or a complex root has no
+        conjugate.
+    """
+    real, upper = _split(roots)
+    if len(real) + 2 * len(upper) != 4:
+        raise ValueError(f"roots: expected the 4 roots of the lateral quartic (35), got {roots!r}")
+    real.sort(key=abs)
+    if len(upper) == 2:
+        roll_spiral, lateral = sorted(upper, key=lambda z: z.imag)
+        return [mode_of(lateral, "lateral oscillation"), mode_of(roll_spiral, "roll-spiral oscillation")]
+    named = [mode_of(real[-1], "rolling subsidence"), mode_of(real[0], "spiral")]
+    if upper:
+        return [*named, mode_of(upper[0], "lateral oscillation")]
+    return [*named, *(mode_of(z, "lateral oscillation (overdamped)") for z in real[1:3])]

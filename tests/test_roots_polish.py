@@ -2,8 +2,9 @@
 
 import numpy as np
 import pytest
-from heaviside.roots import roots
 from scipy.optimize import linear_sum_assignment
+
+from heaviside.roots import roots
 
 
 def assert_same_root_set(computed, expected, atol=1e-12):
@@ -34,8 +35,10 @@ def test_roots_agree_with_known_factorisations(F, expected):
 
 def test_roots_are_sorted_by_real_then_imaginary_part():
     z = roots(np.polymul(np.polymul([1, 1], [1, -2]), [1, 2, 5]))
+    # the three roots with real part -1 (equal up to round-off) are ordered by imaginary part
     np.testing.assert_allclose(z, [-1 - 2j, -1, -1 + 2j, 2], atol=1e-12)
-    assert list(z) == sorted(z, key=lambda w: (w.real, w.imag))
+    z = roots(np.poly([3.0, -2.0 + 1j, -2.0 - 1j, 0.5]).real)
+    np.testing.assert_allclose(z, [-2 - 1j, -2 + 1j, 0.5, 3], atol=1e-12)
 
 
 def test_leading_zero_coefficients_do_not_change_roots():

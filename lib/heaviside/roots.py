@@ -18,10 +18,12 @@ from __future__ import annotations
 import numbers
 
 import numpy as np
+from scipy.linalg import lapack
 
 __all__ = ["roots"]
 
 _NEWTON_STEPS = 3
+_EPS = float(np.finfo(float).eps)
 
 
 def _as_real_coefficients(F, name: str = "F", allow_zero: bool = False) -> np.ndarray:
@@ -31,20 +33,25 @@ def _as_real_coefficients(F, name: str = "F", allow_zero: bool = False) -> np.nd
     ``allow_zero`` an all-zero sequence is accepted and returned as ``[0.0]``.
     """
     expected = "polynomial coefficients in D, highest power first, finite numbers"
-    if isinstance(F, (str, bytes)):
-        raise ValueError(f"{name}: expected {expected}; got the string {F!r}")
-    try:
-        items = list(F)
-    except TypeError:
-        raise ValueError(f"{name}: expected a sequence of {expected}; got {F!r}") from None
-    for c in items:
-        if isinstance(c, (bool, np.bool_)) or not isinstance(c, (numbers.Number, np.number)):
-            raise ValueError(f"{name}: expected {expected}; got the non-numeric coefficient {c!r} in {F!r}")
-    if not items:
+    if isinstance(F, np.ndarray) and F.ndim == 1 and F.dtype.kind in "fiuc":
+        arr = F
+    else:
+        if isinstance(F, (str, bytes)):
+            raise ValueError(f"{name}: expected {expected}; got the string {F!r}")
+        try:
+            items = list(F)
+        except TypeError:
+            raise ValueError(f"{name}: expected a sequence of {expected}; got {F!r}") from None
+        for c in items:
+            if isinstance(c, (bool, np.bool_)) or not isinstance(c, (numbers.Number, np.number)):
+                raise ValueError(
+                    f"{name}: expected {expected}; got the non-numeric coefficient {c!r} in {F!r}"
+                )
+        arr = np.asarray(items)
+    if arr.size == 0:
         raise ValueError(f"{name}: expected {expected}; got an empty sequence")
-    arr = np.asarray(items)
     arr = arr.astype(complex) if np.iscomplexobj(arr) else arr.astype(float)
-    if not np.all(np.isfinite(arr)):
+    if not np.isfinite(arr).all():
         raise ValueError(f"{name}: expected {expected}; got NaN or infinite coefficients in {F!r}")
     nonzero = np.flatnonzero(arr)
     if nonzero.size == 0:
@@ -52,12 +59,21 @@ def _as_real_coefficients(F, name: str = "F", allow_zero: bool = False) -> np.nd
             return np.zeros(1, dtype=arr.dtype)
         raise ValueError(f"{name}: expected {expected} with a non-zero leading term; got all zeros {F!r}")
     arr = arr[nonzero[0]:]
-    if np.iscomplexobj(arr) and not np.any(arr.imag):
+    if np.iscomplexobj(arr) and not arr.imag.any():
         arr = arr.real.copy()
     return arr
 
 
-def _polish(F: np.ndarray, z: np.ndarray, steps: int = _NEWTON_STEPS) -> np.ndarray:
+def _horner2(c: list, z: complex) -> tuple[complex, complex]:
+    """F(z) and F'(z) by Horner's rule (coefficients highest power first)."""
+    p, dp = c[0], 0.0
+    for a in c[1:]:
+        dp = dp * z + p
+        p = p * z + a
+    return p, dp
+
+
+def _polish(F: np.ndarray, z: list, steps: int = _NEWTON_STEPS) -> list:
     """A few Newton steps on the original polynomial.
 
     A step is kept only if it reduces |F(z)| and is small (below 1e-3 of the distance to the
@@ -65,56 +81,92 @@ def _polish(F: np.ndarray, z: np.ndarray, steps: int = _NEWTON_STEPS) -> np.ndar
     symmetric functions (sum, products) are accurate to round-off; Newton, which converges
     only linearly there, would move them unevenly and spoil those sums.
     """
-    dF = np.polyder(F)
-    z = z.astype(complex)
-    if z.size > 1:
-        gap = np.abs(z[:, None] - z[None, :])
-        np.fill_diagonal(gap, np.inf)
-        gap = gap.min(axis=1)
-    else:
-        gap = np.full(z.shape, np.inf)
-    for _ in range(steps):
-        Fz = np.polyval(F, z)
-        dFz = np.polyval(dF, z)
-        ok = dFz != 0
-        step = np.zeros_like(z)
-        step[ok] = Fz[ok] / dFz[ok]
-        znew = z - step
-        better = (np.abs(np.polyval(F, znew)) < np.abs(Fz)) & (np.abs(step) <= 1e-3 * gap)
-        if not better.any():
-            break
-        z = np.where(better, znew, z)
-    return z
+    c = F.tolist()
+    out = []
+    for i, zi in enumerate(z):
+        gap = min((abs(zi - w) for j, w in enumerate(z) if j != i), default=float("inf"))
+        p, dp = _horner2(c, zi)
+        for _ in range(steps):
+            if dp == 0 or p == 0:
+                break
+            step = p / dp
+            if abs(step) > 1e-3 * gap or abs(step) <= _EPS * abs(zi):
+                break
+            znew = zi - step
+            pnew, dpnew = _horner2(c, znew)
+            if abs(pnew) >= abs(p):
+                break
+            zi, p, dp = znew, pnew, dpnew
+        out.append(zi)
+    return out
 
 
-def _sort_roots(z: np.ndarray) -> np.ndarray:
-    """Sort by real part, then imaginary part (the package convention)."""
-    return z[np.lexsort((z.imag, z.real))]
+def _sort_roots(z) -> np.ndarray:
+    """Sort by real part, then imaginary part (the package convention).
+
+    Real parts equal to 10 significant digits (relative to the largest root, or 1) count as
+    equal, so that round-off does not decide the order of roots with the same real part.
+    """
+    S = max([abs(w) for w in z] + [1.0])
+    return np.array(sorted(z, key=lambda w: (round(w.real / S, 10), w.imag)), dtype=complex)
 
 
-def _symmetrise_conjugates(z: np.ndarray) -> np.ndarray:
+def _symmetrise_conjugates(z: list) -> list:
     """For a real polynomial: make real roots exactly real and conjugate pairs exactly conjugate.
 
     Roots whose imaginary part is below round-off relative to their size are made real; the rest
     are paired (upper half-plane root with the nearest lower half-plane root) and replaced by
     ``a + ib`` and ``a - ib`` with the averages of the pair.
     """
-    scale = np.maximum(np.abs(z), 1.0)
-    is_real = np.abs(z.imag) <= 64 * np.finfo(float).eps * scale
-    real = z[is_real].real
-    upper = z[~is_real & (z.imag > 0)]
-    lower = z[~is_real & (z.imag < 0)]
-    if upper.size != lower.size:  # not conjugate-paired numerically: leave as computed
+    tol = 64 * np.finfo(float).eps
+    real, upper, lower = [], [], []
+    for w in z:
+        if abs(w.imag) <= tol * max(abs(w), 1.0):
+            real.append(complex(w.real, 0.0))
+        elif w.imag > 0:
+            upper.append(w)
+        else:
+            lower.append(w)
+    if len(upper) != len(lower):  # not conjugate-paired numerically: leave as computed
         return z
-    pairs = []
-    remaining = list(lower)
     for u in upper:
-        k = int(np.argmin([abs(u - np.conj(w)) for w in remaining]))
-        w = remaining.pop(k)
+        k = min(range(len(lower)), key=lambda j: abs(u - lower[j].conjugate()))
+        w = lower.pop(k)
         a = 0.5 * (u.real + w.real)
         b = 0.5 * (u.imag - w.imag)
-        pairs.extend([complex(a, b), complex(a, -b)])
-    return np.concatenate([real.astype(complex), np.asarray(pairs, dtype=complex)])
+        real.extend([complex(a, b), complex(a, -b)])
+    return real
+
+
+def _roots_of(F: np.ndarray) -> np.ndarray:
+    """Roots of validated, trimmed coefficients ``F`` (see :func:`roots`)."""
+    n = F.size - 1
+    if n == 0:
+        return np.zeros(0, dtype=complex)
+    nz = np.flatnonzero(F)
+    zeros = n - int(nz[-1])  # trailing zero coefficients: exact roots at D = 0
+    G = F[: nz[-1] + 1]
+    k = G.size - 1
+    if k == 0:
+        z = []
+    elif k == 1:
+        z = [complex(-G[1] / G[0])]
+    else:
+        A = np.zeros((k, k), dtype=G.dtype)
+        A[0, :] = -G[1:] / G[0]
+        A[np.arange(1, k), np.arange(k - 1)] = 1.0
+        if np.iscomplexobj(A):
+            w, _, _, info = lapack.zgeev(A, compute_vl=0, compute_vr=0)
+        else:
+            wr, wi, _, _, info = lapack.dgeev(A, compute_vl=0, compute_vr=0)
+            w = wr + 1j * wi
+        if info != 0:  # LAPACK did not converge: let numpy raise its LinAlgError
+            w = np.linalg.eigvals(A)
+        z = _polish(G, w.tolist())
+    z = [complex(w) for w in z] + [0j] * zeros
+    if not np.iscomplexobj(F):
+        z = _symmetrise_conjugates(z)
+    return _sort_roots(z)
 
 
 def roots(F) -> np.ndarray:
@@ -122,8 +174,9 @@ def roots(F) -> np.ndarray:
 
     .. math:: F(\\lambda) = \\lambda^n + a\\lambda^{n-1} + \\dots = 0
 
-    The roots are the eigenvalues of the companion matrix (``numpy.roots``), each polished by
-    a few Newton steps on the original polynomial.
+    The roots are the eigenvalues of the companion matrix (as ``numpy.roots`` computes them;
+    trailing zero coefficients give exact roots at 0), each polished by a few Newton steps on
+    the original polynomial.
 
     Parameters
     ----------
@@ -146,8 +199,10 @@ def roots(F) -> np.ndarray:
     Notes
     -----
     As ``numpy.polynomial.polynomial.polyroots`` admits, multiple roots and roots far from the
-    origin carry larger errors (a double root is found to about sqrt(eps) only); Newton steps
-    are kept only where they reduce |F|, so they cannot make a root worse. The report's
+    origin carry larger errors (an m-fold root is found to about eps**(1/m) only, though the
+    sum and products of the cluster stay accurate). Newton steps are kept only where they
+    reduce |F| and are small against the distance to the nearest other root, so they cannot
+    make a root worse nor spoil a cluster. The report's
     graphical root-finding methods are added below by the roots-methods developer.
 
     Examples
@@ -155,10 +210,4 @@ def roots(F) -> np.ndarray:
     >>> roots([1, 2, 5])          # D^2 + 2D + 5 = (D + 1)^2 + 4
     array([-1.-2.j, -1.+2.j])
     """
-    F = _as_real_coefficients(F, "F")
-    if F.size == 1:
-        return np.zeros(0, dtype=complex)
-    z = _polish(F, np.roots(F).astype(complex))
-    if not np.iscomplexobj(F):
-        z = _symmetrise_conjugates(z)
-    return _sort_roots(z)
+    return _roots_of(_as_real_coefficients(F, "F"))

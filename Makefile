@@ -14,8 +14,11 @@ $(STAMP): requirements.txt pyproject.toml
 	$(BIN)/python -m pip install --quiet -r requirements.txt
 	touch $(STAMP)
 
+# As root (containers, CI) JupyterLab refuses to start without --allow-root.
+ROOT_FLAG := $(if $(filter 0,$(shell id -u)),--allow-root)
+
 lab: $(STAMP)
-	$(BIN)/jupyter lab notebooks/00_overview.ipynb
+	$(BIN)/jupyter lab $(ROOT_FLAG) notebooks/00_overview.ipynb
 
 # One pytest run: unit tests, nbval over every notebook, and the browser tests (tests/e2e),
 # which skip themselves when Chromium is missing.

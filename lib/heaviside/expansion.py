@@ -49,7 +49,7 @@ from collections.abc import Iterable, Sequence
 
 import numpy as np
 
-from heaviside.roots import _as_real_coefficients, roots
+from heaviside.roots import _as_real_coefficients, _roots_of
 
 __all__ = [
     "CLUSTER_RTOL",
@@ -161,7 +161,11 @@ def _clusters(z: np.ndarray) -> list[np.ndarray]:
     computed m-fold root). Clusters are the connected components.
     """
     n = z.size
-    S = max(1.0, float(np.max(np.abs(z)))) if n else 1.0
+    zl = z.tolist()
+    S = max([1.0] + [abs(w) for w in zl])
+    reach = max(CLUSTER_RTOL, _MULTIPLE_ROOT_SPREAD * _EPS ** (1.0 / n) if n >= 3 else 0.0) * S
+    if all(abs(zl[i] - zl[j]) > reach for i in range(n) for j in range(i)):
+        return [np.array([i]) for i in range(n)]  # all poles isolated: the common case
     dist = np.abs(z[:, None] - z[None, :])
     link = dist <= CLUSTER_RTOL * S
     for m in range(3, n + 1):
@@ -173,8 +177,6 @@ def _clusters(z: np.ndarray) -> list[np.ndarray]:
         for i in rows:
             idx = np.flatnonzero(near[i])
             link[np.ix_(idx, idx)] = True
-    if np.count_nonzero(link) == n:  # all poles isolated: the common case
-        return [np.array([i]) for i in range(n)]
     label = -np.ones(n, dtype=int)
     groups = []
     for i in range(n):
@@ -254,12 +256,25 @@ def _cluster_terms(P: np.ndarray, nodes: np.ndarray, others: np.ndarray) -> tupl
     return sigma, c, t_valid
 
 
-def _numerator(f: np.ndarray, lead: float, amps: np.ndarray, exps: np.ndarray) -> np.ndarray:
+def _numerator(f: np.ndarray, lead: float, amps: list, exps: list) -> np.ndarray:
     """P(s) = f(s)/lead * sum_k a_k prod_{j != k} (s - s_j), highest power first."""
-    total = np.zeros(exps.size, dtype=complex)
-    for k in range(exps.size):
-        total = np.polyadd(total, amps[k] * np.poly(np.delete(exps, k)))
-    return np.polymul(f / lead, total)
+    total = [0j] * len(exps)
+    for k, a in enumerate(amps):
+        c = [1 + 0j]
+        for j, r in enumerate(exps):
+            if j != k:  # multiply by (s - r)
+                c = [x - r * y for x, y in zip([*c, 0j], [0j, *c], strict=True)]
+        off = len(total) - len(c)
+        for i, ci in enumerate(c):
+            total[off + i] += a * ci
+    return np.convolve(f / lead, np.array(total))
+
+
+def _horner(c: list, z: complex) -> complex:
+    p = c[0]
+    for a in c[1:]:
+        p = p * z + a
+    return p
 
 
 def expand(f, F, inputs: Iterable[tuple[complex, complex]]) -> Response:
@@ -303,11 +318,8 @@ def expand(f, F, inputs: Iterable[tuple[complex, complex]]) -> Response:
 
 
 def _is_conjugate_closed(amps: np.ndarray, exps: np.ndarray) -> bool:
-    for a, s in zip(amps, exps, strict=True):
-        hit = (exps == np.conj(s)) & (amps == np.conj(a))
-        if not hit.any():
-            return False
-    return True
+    pairs = set(zip(amps.tolist(), exps.tolist(), strict=True))
+    return all((a.conjugate(), s.conjugate()) in pairs for a, s in pairs)
 
 
 def _expand(f, F, z, amps, exps) -> Response:
@@ -316,18 +328,19 @@ def _expand(f, F, z, amps, exps) -> Response:
     if not np.any(f) or exps.size == 0:
         return Response([], real=real)
     nodes = np.concatenate([z, exps])
-    from_input = np.concatenate([np.zeros(z.size, bool), np.ones(exps.size, bool)])
-    P = _numerator(f, F[0], amps, exps)
+    from_input = np.arange(nodes.size) >= z.size
+    P = _numerator(f, F[0], amps.tolist(), exps.tolist())
     groups = _clusters(nodes)
     terms, t_valid = [], math.inf
-    singles = np.array([g[0] for g in groups if g.size == 1], dtype=int)
-    if singles.size:
-        zs = nodes[singles]
-        diff = zs[:, None] - nodes[None, :]
-        diff[np.arange(singles.size), singles] = 1.0
-        res = np.polyval(P, zs) / np.prod(diff, axis=1)
-        for k, i in enumerate(singles):
-            terms.append(_Term(nodes[i], np.array([res[k]]), "input" if from_input[i] else "root"))
+    Pl, nl = P.tolist(), nodes.tolist()
+    for g in groups:  # isolated poles: the residue P(z_i) / prod_{j != i} (z_i - z_j)
+        if g.size == 1:
+            i = int(g[0])
+            zi, den = nl[i], 1.0
+            for j, zj in enumerate(nl):
+                if j != i:
+                    den *= zi - zj
+            terms.append(_Term(zi, np.array([_horner(Pl, zi) / den]), "input" if i >= z.size else "root"))
     for g in groups:
         if g.size == 1:
             continue
@@ -357,16 +370,20 @@ class _Term:
 
 
 def _realify(terms: list[_Term]) -> list[_Term]:
-    """Check that a real problem's expansion is real; make it exactly conjugate-symmetric."""
+    """Check that a real problem's expansion is real; make it exactly conjugate-symmetric.
+
+    Raises ExpansionError if a real pole has a coefficient with an imaginary part beyond
+    round-off (1e-8 of the largest coefficient), or complex poles are not in conjugate pairs.
+    """
     if not terms:
         return terms
-    scale = max(float(np.max(np.abs(t.coeffs))) for t in terms)
-    tol = 1e-8 * scale + 1e-300
-    S = max(1.0, max(abs(t.pole) for t in terms))
+    scale = max(abs(c) for t in terms for c in t.coeffs.tolist())
+    tol = 1e-8 * scale
+    S = max([1.0] + [abs(t.pole) for t in terms])
     out, upper, lower = [], [], []
     for t in terms:
         if abs(t.pole.imag) <= 1e-13 * S:
-            if np.max(np.abs(t.coeffs.imag)) > tol:
+            if max(abs(c.imag) for c in t.coeffs.tolist()) > tol:
                 raise ExpansionError(
                     f"internal error: real pole {t.pole.real!r} has non-real coefficients {t.coeffs}"
                 )
@@ -378,22 +395,24 @@ def _realify(terms: list[_Term]) -> list[_Term]:
     if len(upper) != len(lower):
         raise ExpansionError("internal error: complex poles of a real problem are not in conjugate pairs")
     for u in upper:
-        k = int(np.argmin([abs(np.conj(u.pole) - w.pole) for w in lower]))
+        k = min(range(len(lower)), key=lambda j: abs(u.pole.conjugate() - lower[j].pole))
         w = lower.pop(k)
-        n = max(u.coeffs.size, w.coeffs.size)
-        cu, cw = np.zeros(n, complex), np.zeros(n, complex)
-        cu[: u.coeffs.size], cw[: w.coeffs.size] = u.coeffs, w.coeffs
-        if abs(np.conj(u.pole) - w.pole) > 1e-12 * S or np.max(np.abs(cw - np.conj(cu))) > tol:
+        cu, cw = u.coeffs.tolist(), w.coeffs.tolist()
+        n = max(len(cu), len(cw))
+        cu, cw = cu + [0j] * (n - len(cu)), cw + [0j] * (n - len(cw))
+        if abs(u.pole.conjugate() - w.pole) > 1e-12 * S or max(
+            abs(b - a.conjugate()) for a, b in zip(cu, cw, strict=True)
+        ) > tol:
             raise ExpansionError(
                 f"internal error: the terms at {u.pole} and {w.pole} are not complex conjugates"
             )
         out.append(u)
-        out.append(_Term(np.conj(u.pole), np.conj(u.coeffs), u.kind, u.multiplicity))
+        out.append(_Term(u.pole.conjugate(), np.conj(u.coeffs), u.kind, u.multiplicity))
     return out
 
 
 def _sort_key(t: _Term):
-    return (t.pole.real, t.pole.imag)
+    return (round(t.pole.real, 10), t.pole.imag)
 
 
 class Response:
@@ -419,7 +438,7 @@ class Response:
 
     def __init__(self, terms: Sequence[_Term], real: bool = True, t_valid: float = math.inf,
                  label: str = "x(t)", kind: str = "total"):
-        terms = [t for t in terms if np.any(t.coeffs)] or []
+        terms = [t for t in terms if any(t.coeffs.tolist())]
         if real:
             terms = _realify(terms)
         self._terms = sorted(terms, key=_sort_key)
@@ -775,4 +794,4 @@ def _validated(f, F):
     f = _poly(f, "f", allow_zero=True)
     F = _poly(F, "F", allow_zero=False)
     _check_proper(f, F)
-    return f, F, roots(F)
+    return f, F, _roots_of(F)

@@ -1,0 +1,190 @@
+"""Tests for heaviside.examples: Examples I and II against independent references (mpmath, scipy)."""
+
+import math
+
+import mpmath
+import numpy as np
+import pytest
+from scipy.integrate import solve_ivp
+
+import heaviside as hv
+from heaviside.examples import (
+    audit_example_one,
+    audit_table,
+    example_one,
+    example_two,
+    graphical_table,
+    mode_parts,
+)
+
+AIRPLANE = hv.load_airplane()
+PRINTED = AIRPLANE.printed["example_I"]
+T = np.linspace(0.0, 6.0, 61)
+
+
+def mp_coefficients():
+    """Roots of the printed (35a) and the coefficients of e^(lambda t) in (40), in mpmath."""
+    mpmath.mp.dps = 30
+    F = [mpmath.mpf(str(c)) for c in PRINTED["F"]]
+    L0, N0 = mpmath.mpf(str(PRINTED["L0"])), mpmath.mpf(str(PRINTED["N0"]))
+    f1 = [mpmath.mpf(str(c)) for c in PRINTED["f1"]]
+    f2 = [mpmath.mpf(0)] + [mpmath.mpf(str(c)) for c in PRINTED["f2"]]
+    numerator = [L0 * a + N0 * b for a, b in zip(f1, f2, strict=True)]
+    dF = [c * (4 - k) for k, c in enumerate(F[:-1])]
+    out = {}
+    for lam in mpmath.polyroots(F, maxsteps=200, extraprec=60):
+        out[complex(lam)] = complex(mpmath.polyval(numerator, lam) / (lam * mpmath.polyval(dF, lam)))
+    return out
+
+
+def rows_by_quantity():
+    return {row.quantity: row for row in audit_example_one(AIRPLANE)}
+
+
+def test_audit_columns_from_the_printed_polynomial_agree_with_mpmath():
+    rows, exact = rows_by_quantity(), mp_coefficients()
+    real = sorted((z for z in exact if z.imag == 0), key=lambda z: z.real)
+    assert rows["λ1"].from_printed == pytest.approx(real[0].real, abs=1e-10)
+    assert rows["λ2"].from_printed == pytest.approx(real[1].real, abs=1e-10)
+    assert rows["coefficient of e^(λ1 t)"].from_printed == pytest.approx(exact[real[0]].real, abs=1e-10)
+    assert rows["coefficient of e^(λ2 t)"].from_printed == pytest.approx(exact[real[1]].real, abs=1e-10)
+    upper = next(z for z in exact if z.imag > 0)
+    assert rows["|λ3|"].from_printed == pytest.approx(abs(upper), abs=1e-10)
+    expected_at_1s = 2 * (exact[upper] * np.exp(upper * 1.0)).real
+    assert rows["λ3, λ4 part at t = 1.0 s"].from_printed == pytest.approx(expected_at_1s, abs=1e-10)
+
+
+def test_audit_finds_the_reports_errors():
+    rows = rows_by_quantity()
+    assert rows["F: D coefficient"].verdict.startswith("wrong")          # 10.33, the table gives 7.33
+    assert rows["coefficient of e^(λ1 t)"].verdict.startswith("wrong")   # -0.484 for -0.460
+    assert rows["λ3, λ4 part at t = 1.0 s"].verdict == "misprint (sign)"
+    assert rows["sum of coefficients (p at t = 0)"].verdict.startswith("wrong")
+    assert rows["N0"].verdict.startswith("slide-rule")
+
+
+def test_audit_agrees_where_the_report_is_right():
+    rows = rows_by_quantity()
+    for quantity in ("L0", "λ1", "λ2", "|λ3|", "angle of λ3 (rad)", "coefficient of e^(λ2 t)",
+                     "F: D³ coefficient", "F: D² coefficient", "F: 1 coefficient"):
+        assert rows[quantity].verdict == "agrees", quantity
+
+
+def test_audit_table_covers_every_printed_number_of_example_one():
+    rows = audit_example_one(AIRPLANE)
+    graphical = [row for row in rows if row.equation == "table"]
+    assert len(graphical) == len(PRINTED["graphical_table"]["t"])
+    text = repr(audit_table(rows))
+    assert "misprint (sign)" in text and "10.33" in text
+
+
+def test_table_roll_rate_is_the_exact_solution_of_the_equations_of_motion():
+    example = example_one(AIRPLANE)
+    A, B = hv.lateral_state_space(example.derivatives, AIRPLANE.g)
+    u = B @ [example.L0, example.N0]
+    solution = solve_ivp(lambda _t, x: A @ x + u, (0, 6), np.zeros(4), t_eval=T, rtol=1e-11, atol=1e-13)
+    np.testing.assert_allclose(example.roll_rate()(T), solution.y[1], atol=1e-9)
+
+
+def test_roll_rate_starts_at_zero_for_both_polynomials():
+    for source in ("table", "printed"):
+        assert example_one(AIRPLANE, source=source).roll_rate()(0.0) == pytest.approx(0.0, abs=1e-14)
+
+
+def test_mode_parts_sum_to_the_roll_rate_and_name_each_root():
+    example = example_one(AIRPLANE, source="printed")
+    response = example.roll_rate()
+    parts = mode_parts(response, example.roots())
+    assert parts["forced"] is None          # f1(0) = f2(0) = 0: no steady part, (41)
+    total = sum(parts[key](T) for key in ("rolling", "spiral", "oscillation"))
+    np.testing.assert_allclose(total, response(T), atol=1e-14)
+    assert parts["rolling"].pole.real < -3 and parts["spiral"].pole.real > 0
+    assert parts["oscillation"].pole.imag > 0
+
+
+def test_graphical_table_is_twice_the_real_part_of_the_pair_term():
+    example = example_one(AIRPLANE, source="printed")
+    exact = mp_coefficients()
+    upper = next(z for z in exact if z.imag > 0)
+    times = [0.0, 0.5, 2.0]
+    expected = [2 * (exact[upper] * np.exp(upper * t)).real for t in times]
+    np.testing.assert_allclose(graphical_table(example, times), expected, atol=1e-10)
+
+
+def test_example_one_rejects_a_bad_source_and_mixed_arguments():
+    with pytest.raises(ValueError, match="source must be 'table' or 'printed'"):
+        example_one(AIRPLANE, source="graph")
+    with pytest.raises(ValueError, match="apply to source='table' only"):
+        example_one(AIRPLANE, source="printed", C_l=0.05)
+
+
+def sideslip_by_scipy(example, t_end, level_after=None):
+    """v/U0 of (49) integrated by scipy with phi and p given directly (not via the expansion)."""
+    bank, rate = example.bank, example.bank.derivative()
+
+    def rhs(t, x):
+        on = level_after is None or t < level_after
+        phi, p = (bank(t), rate(t)) if on else (0.0, 0.0)
+        beta, r = x
+        return [example.g / example.U0 * phi - r, example.U0_N_v * beta + example.N_p * p + example.N_r * r]
+
+    times = np.linspace(0, t_end, 81)
+    solution = solve_ivp(rhs, (0, t_end), [0.0, 0.0], t_eval=times, rtol=1e-11, atol=1e-13, max_step=0.01)
+    return times, solution.y[0]
+
+
+def test_example_two_sideslip_agrees_with_scipy_integration_of_49():
+    example = example_two(AIRPLANE)
+    times, beta = sideslip_by_scipy(example, 2 * math.pi)
+    np.testing.assert_allclose(example.sideslip()(times), beta, atol=1e-8)
+
+
+def test_sideslip_after_the_maneuver_is_that_of_level_flight():
+    example = example_two(AIRPLANE, phi_max_deg=30.0, T=5.0)
+    times, beta = sideslip_by_scipy(example, 10.0, level_after=5.0)
+    np.testing.assert_allclose(example.sideslip_angle(times), beta, atol=1e-7)
+
+
+def test_sideslip_starts_at_zero_the_coefficients_summing_to_zero():
+    response = example_two(AIRPLANE).sideslip()
+    start = sum(c[0] for _pole, c in response.terms)
+    assert abs(start) < 1e-15
+    assert response(0.0) == pytest.approx(0.0, abs=1e-15)
+
+
+def test_example_two_disturbances_reproduce_55_to_printed_precision():
+    example = example_two(AIRPLANE)
+    printed = AIRPLANE.printed["example_II"]
+    t = np.array([0.3, 1.1, 2.9])
+    y0 = (printed["Y0"]["constant"] + printed["Y0"]["cos_t"] * np.cos(t)
+          + printed["Y0"]["cos_2t"] * np.cos(2 * t))
+    n0 = printed["N0"]["sin_t"] * np.sin(t) + printed["N0"]["sin_2t"] * np.sin(2 * t)
+    np.testing.assert_allclose(example.Y0(t), y0, atol=6e-4)
+    np.testing.assert_allclose(example.N0(t), n0, atol=6e-5)
+
+
+def test_example_two_roots_are_those_of_57():
+    z = example_two(AIRPLANE).roots()
+    N_r, U0_N_v = AIRPLANE.example_ii.N_r, AIRPLANE.example_ii.U0 * AIRPLANE.example_ii.N_v
+    expected = (N_r + np.sqrt(complex(N_r**2 - 4 * U0_N_v))) / 2
+    np.testing.assert_allclose(sorted(z, key=lambda w: w.imag), [expected.conjugate(), expected], atol=1e-14)
+
+
+def test_sideslip_passes_smoothly_through_the_double_root():
+    N_r = -0.712
+    double = N_r**2 / 4
+    times = np.linspace(0, 6, 31)
+    curves = [example_two(AIRPLANE, N_r=N_r, U0_N_v=double + shift).sideslip()(times)
+              for shift in (-1e-6, 0.0, 1e-6)]
+    assert all(np.all(np.isfinite(curve)) for curve in curves)
+    # smooth in U0 N_v: the double-root curve is the midpoint of its neighbours to second order
+    np.testing.assert_allclose(curves[1], 0.5 * (curves[0] + curves[2]), atol=1e-9)
+    np.testing.assert_allclose(curves[2], curves[0], atol=1e-5)
+
+
+def test_rescaled_bank_at_30_degrees_and_2pi_seconds_is_47():
+    spec = AIRPLANE.example_ii.bank
+    rescaled = example_two(AIRPLANE, phi_max_deg=30.0, T=2 * math.pi).bank
+    t = np.linspace(0, 2 * math.pi, 9)
+    expected = spec.constant + sum(a * np.cos(n * t) for a, n in spec.cosine_terms)
+    np.testing.assert_allclose(rescaled(t), expected, atol=6e-4)

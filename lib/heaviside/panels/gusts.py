@@ -1,0 +1,178 @@
+"""Panels for notebook 06: gusts and controls, eqs. (23)-(29), figs. 4 and 5.
+
+Public API
+----------
+gust_panel
+    Fig. 4's three gust forms (A), (B), (C) with sliders for n, m, v1 and K, and the rolling
+    velocity of Example I's airplane (88.5 ft/s) in each gust, by the expansion theorem.
+turn_panel
+    Fig. 5's turn specification (phi, p, r) with sliders for the bank amplitude and the turn time,
+    and the rolling and yawing accelerations the controls must supply.
+gust_forms
+    The three gusts of fig. 4 for given v1, K, n, m (plain function, also for static figures).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from heaviside import disturbances, widgets
+from heaviside.airplane import load_airplane
+from heaviside.operators import roll_rate_numerators, stability_quartic
+from heaviside.plots import COLORS, label_time
+
+__all__ = ["FORM_STYLES", "gust_forms", "gust_panel", "turn_panel"]
+
+#: Line style of each gust form, the same in every figure of notebook 06.
+FORM_STYLES = {"A": "-", "B": "--", "C": ":"}
+
+
+def gust_forms(v1: float, K: float, n: float, m: float) -> dict[str, disturbances.Disturbance]:
+    """Fig. 4's gusts: (A) ``v1 e^{-nt}`` (24), (B) ``v1 (1 - e^{-nt})`` (25),
+    (C) ``K e^{-nt}(1 - e^{-mt})`` (26)."""
+    return {"A": disturbances.transient_gust(v1, n), "B": disturbances.persistent_gust(v1, n),
+            "C": disturbances.peaked_gust(K, n, m)}
+
+
+def _fit(ax, curves, floor: float = 1e-6) -> None:
+    low = min(float(np.min(c)) for c in curves)
+    high = max(float(np.max(c)) for c in curves)
+    pad = 0.08 * max(high - low, floor)
+    ax.set_ylim(low - pad, high + pad)
+
+
+def gust_panel(n: float = 1.0, m: float = 4.0, v1: float = 10.0, K: float = 20.0, U0: float = 88.5,
+               t_end: float = 8.0):
+    """Fig. 4's gust forms and the airplane's rolling velocity in each, eqs. (23)-(26), (30)-(35).
+
+    A sideslip gust v0(t) adds ``L0 = L_v v0`` and ``N0 = N_v v0`` to (30), so
+    ``p = (f1 L_v + f2 N_v)/F v0``; each gust is a sum of exponentials and its response is one
+    call of the expansion engine (a gust exponent equal to a root of F is handled there).
+
+    Parameters
+    ----------
+    n : float
+        Decay (A, C) or rise (B) rate, 1/s, in [0.1, 5].
+    m : float
+        Sharpness of the rise of (C), 1/s, in [0.1, 10].
+    v1 : float
+        Gust velocity of (A) and (B), ft/s, in [-30, 30].
+    K : float
+        Scale of (C), ft/s, in [-60, 60].
+    U0 : float
+        A tabulated speed (ft/s); 88.5 is Example I's.
+    t_end : float
+        Length of the time axis, s.
+
+    Returns
+    -------
+    heaviside.widgets.Panel
+    """
+    derivs = load_airplane().derivatives(U0)
+    F = stability_quartic(derivs)
+    numerator = disturbances.gust_numerator(*roll_rate_numerators(derivs), derivs)
+    t = np.linspace(0.0, t_end, 300)
+    fig, (gust_ax, roll_ax) = widgets.live_figure(1, 2, figsize=(9.0, 3.3))
+    gust_lines, roll_lines = {}, {}
+    for form, style in FORM_STYLES.items():
+        gust_lines[form] = gust_ax.plot(t, t * 0, ls=style, color=COLORS["v"], label=f"({form})")[0]
+        roll_lines[form] = roll_ax.plot(t, t * 0, ls=style, color=COLORS["p"], label=f"gust ({form})")[0]
+    label_time(gust_ax, "$v_0$ (ft/s)")
+    gust_ax.set_title("gust forms, fig. 4: (24), (25), (26)", fontsize=9)
+    label_time(roll_ax, "$p$ (rad/s)")
+    roll_ax.set_title(f"rolling velocity in the gust, $U_0$ = {U0:g} ft/s", fontsize=9)
+    for ax in (gust_ax, roll_ax):
+        ax.set_xlim(0, t_end)
+        ax.legend(fontsize=8)
+
+    def update(values):
+        gusts = gust_forms(values["v1"], values["K"], values["n"], values["m"])
+        peaks = {}
+        for form, gust in gusts.items():
+            gust_lines[form].set_ydata(gust(t))
+            p = gust.response(numerator, F)(t)
+            roll_lines[form].set_ydata(p)
+            peaks[form] = p[np.argmax(np.abs(p))]
+        _fit(gust_ax, [line.get_ydata() for line in gust_lines.values()])
+        _fit(roll_ax, [line.get_ydata() for line in roll_lines.values()])
+        n_, m_ = values["n"], values["m"]
+        t_peak = math.log((n_ + m_) / n_) / m_
+        return (f"largest |p| in 0-{t_end:g} s: "
+                + ", ".join(f"({form}) {value:+.4f} rad/s" for form, value in peaks.items())
+                + f"; gust (C) peaks at t = {t_peak:.2f} s")
+
+    controls = {
+        "n": widgets.slider("$n$", n, 0.1, 5.0, 0.05, unit="1/s"),
+        "m": widgets.slider("$m$", m, 0.1, 10.0, 0.1, unit="1/s"),
+        "v1": widgets.slider("$v_1$", v1, -30.0, 30.0, 0.5, unit="ft/s"),
+        "K": widgets.slider("$K$", K, -60.0, 60.0, 1.0, unit="ft/s"),
+    }
+    return widgets.Panel("Gust forms (fig. 4) and the rolling they cause", controls, fig, update)
+
+
+def turn_panel(phi_max_deg: float = 30.0, T: float = 2 * math.pi, U0: float = 88.5, t_points: int = 240):
+    """Fig. 5's turn specification and the control accelerations it needs, eqs. (27)-(28).
+
+    ``phi = phi_max (5/8 - 1/2 cos nt - 1/8 cos 2nt)``, n = 2 pi/T; p = dphi/dt;
+    r = (g/U0) sin phi; the controls supply ``L_c = dp/dt - (L_p p + L_r r)`` and
+    ``N_c = dr/dt - (N_p p + N_r r)`` (no sideslip).
+
+    Parameters
+    ----------
+    phi_max_deg : float
+        Maximum bank, deg, in [5, 80].
+    T : float
+        Turn time, s, in [2, 20].
+    U0 : float
+        Starting speed, one of the tabulated speeds (ft/s).
+    t_points : int
+        Samples along the turn.
+
+    Returns
+    -------
+    heaviside.widgets.Panel
+    """
+    airplane = load_airplane()
+    fig, (spec_ax, control_ax) = widgets.live_figure(1, 2, figsize=(9.0, 3.3))
+    fraction = np.linspace(0.0, 1.0, t_points)
+    names = {"phi": r"$\varphi$ (rad)", "p": r"$p$ (rad/s)", "r": r"$r=\frac{g}{U_0}\sin\varphi$ (rad/s)"}
+    spec = {key: spec_ax.plot([], [], color=COLORS[key], label=label)[0] for key, label in names.items()}
+    spec["r_small"] = spec_ax.plot([], [], color=COLORS["r"], ls=":", label=r"$r=\frac{g}{U_0}\varphi$")[0]
+    control = {"L": control_ax.plot([], [], color=COLORS["p"], label="$L_c$ (roll)")[0],
+               "N": control_ax.plot([], [], color=COLORS["r"], label="$N_c$ (yaw)")[0]}
+    label_time(spec_ax, "specified motion")
+    spec_ax.set_title("turn specification, fig. 5: (27), (28)", fontsize=9)
+    label_time(control_ax, "control acceleration (rad/s²)")
+    control_ax.set_title("what the controls must supply", fontsize=9)
+    spec_ax.legend(fontsize=7, loc="upper right")
+    control_ax.legend(fontsize=8, loc="upper right")
+
+    def update(values):
+        derivs = airplane.derivatives(values["U0"])
+        T_now = values["T"]
+        t = fraction * T_now
+        bank = disturbances.level_turn_bank(math.radians(values["phi_max"]), T_now)
+        curves = {"phi": bank(t), "p": bank.derivative()(t),
+                  "r": disturbances.perfect_turn_yaw_rate(bank, t, derivs.U0, airplane.g),
+                  "r_small": disturbances.perfect_turn_yaw_rate(bank, t, derivs.U0, airplane.g, True)}
+        for key, values_now in curves.items():
+            spec[key].set_data(t, values_now)
+        L_c, N_c = disturbances.turn_control_accelerations(bank, t, derivs, airplane.g)
+        control["L"].set_data(t, L_c)
+        control["N"].set_data(t, N_c)
+        for ax, shown in ((spec_ax, curves.values()), (control_ax, (L_c, N_c))):
+            ax.set_xlim(0, T_now)
+            _fit(ax, list(shown))
+        r_gap = np.max(np.abs(curves["r_small"] - curves["r"]))
+        return (f"U0 = {derivs.U0:g} ft/s: max |L_c| = {np.max(np.abs(L_c)):.3f}, "
+                f"max |N_c| = {np.max(np.abs(N_c)):.3f} rad/s²; small-angle r is off by up to "
+                f"{r_gap:.4f} rad/s ({100 * r_gap / np.max(np.abs(curves['r'])):.1f} %)")
+
+    controls = {
+        "phi_max": widgets.slider(r"$\varphi_{max}$", phi_max_deg, 5.0, 80.0, 1.0, unit="deg"),
+        "T": widgets.slider("$T$", T, 2.0, 20.0, 0.1, unit="s"),
+        "U0": widgets.dropdown("$U_0$ (ft/s)", {f"{s:g}": s for s in airplane.tabulated_speeds}, U0),
+    }
+    return widgets.Panel("Turn specification (fig. 5) and the controls it needs", controls, fig, update)

@@ -1,0 +1,148 @@
+"""Panel for notebook 05: the logarithmic construction of a complex term, eqs. (13)-(20), fig. 3.
+
+A time slider moves one point along the straight line ``log c + lambda t`` of the log plane and,
+together, along the logarithmic spiral ``c e^{lambda t}`` and the curve ``2 Re(c e^{lambda t})``;
+sliders for the root's real part a and imaginary part b show damping turning the spiral into a
+circle (a = 0).
+
+Public API
+----------
+spiral_panel
+    The panel (sliders t, a, b).
+construction_artists, draw_construction
+    The construction on three axes (log plane, complex plane, doubled abscissas); also used for
+    the notebook's static figure 3.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from heaviside import spiral, widgets
+from heaviside.plots import COLORS, label_time
+
+__all__ = ["construction_artists", "draw_construction", "spiral_panel"]
+
+
+def _style_axes(log_ax, plane_ax, sum_ax) -> None:
+    log_ax.set_xlabel(r"$\log R$ (abscissa)")
+    log_ax.set_ylabel(r"angle $\theta$ (rad)")
+    log_ax.set_title(r"log plane: $\log c + \lambda t$ (16)", fontsize=9)
+    plane_ax.set_xlabel(r"real part")
+    plane_ax.set_ylabel(r"imaginary part")
+    plane_ax.set_title(r"spiral $c\,e^{\lambda t}$ (18)-(19)", fontsize=9)
+    plane_ax.set_aspect("equal", adjustable="box")
+    plane_ax.axhline(0, color="0.5", lw=0.6)
+    plane_ax.axvline(0, color="0.5", lw=0.6)
+    label_time(sum_ax, r"$2\,\mathrm{Re}\,c\,e^{\lambda t}$")
+    sum_ax.set_title("pair sum, abscissas doubled (20)", fontsize=9)
+
+
+def construction_artists(axes) -> dict:
+    """Empty artists of fig. 3's construction on three axes (log plane, complex plane, pair sum)."""
+    log_ax, plane_ax, sum_ax = axes
+    colour = COLORS["oscillation"]
+    artists = {
+        "line": log_ax.plot([], [], color=colour)[0],
+        "line_marks": log_ax.plot([], [], "o", ms=4, color=colour)[0],
+        "spiral": plane_ax.plot([], [], color=colour)[0],
+        "spiral_marks": plane_ax.plot([], [], "o", ms=4, color=colour)[0],
+        "sum": sum_ax.plot([], [], color=COLORS["total"])[0],
+        "sum_marks": sum_ax.plot([], [], "o", ms=4, color=COLORS["total"])[0],
+    }
+    _style_axes(log_ax, plane_ax, sum_ax)
+    return artists
+
+
+def draw_construction(axes, artists: dict, coefficient: complex, root: complex, t: np.ndarray,
+                      marks: np.ndarray) -> None:
+    """Set fig. 3's construction for ``c e^{lambda t}`` into the artists of :func:`construction_artists`.
+
+    Parameters
+    ----------
+    axes : sequence of three matplotlib Axes
+        Log plane, complex plane, pair sum against t.
+    artists : dict
+        From :func:`construction_artists` on the same axes.
+    coefficient, root : complex
+        c = f(lambda)/(lambda F'(lambda)) and lambda = a + ib (b > 0).
+    t, marks : numpy.ndarray
+        Times of the curves, and of the marked points (e.g. the report's table times), s.
+    """
+    line, at_marks = spiral.log_line(coefficient, root, t), spiral.log_line(coefficient, root, marks)
+    points, marked = np.exp(line), np.exp(at_marks)
+    artists["line"].set_data(line.real, line.imag)
+    artists["line_marks"].set_data(at_marks.real, at_marks.imag)
+    artists["spiral"].set_data(points.real, points.imag)
+    artists["spiral_marks"].set_data(marked.real, marked.imag)
+    artists["sum"].set_data(t, 2 * points.real)
+    artists["sum_marks"].set_data(marks, 2 * marked.real)
+    _set_limits(axes[0], line.real, line.imag)
+    _set_limits(axes[1], np.append(points.real, 0), np.append(points.imag, 0))
+    _set_limits(axes[2], t, 2 * points.real)
+
+
+def _set_limits(ax, x: np.ndarray, y: np.ndarray) -> None:
+    pad_x = 0.06 * max(np.ptp(x), 1e-3)
+    pad_y = 0.06 * max(np.ptp(y), 1e-3)
+    ax.set_xlim(x.min() - pad_x, x.max() + pad_x)
+    ax.set_ylim(y.min() - pad_y, y.max() + pad_y)
+
+
+def spiral_panel(t: float = 0.6, a: float | None = None, b: float | None = None,
+                 coefficient: complex | None = None, t_end: float = 3.0):
+    """The construction of fig. 3 for ``c e^{lambda t}``, ``lambda = a + ib``, with a moving point.
+
+    Parameters
+    ----------
+    t : float
+        The moving point's time, s, in [0, t_end].
+    a, b : float, optional
+        Real part (1/s, in [-1.5, 0.3]) and imaginary part (rad/s, in [0.2, 4]) of the root;
+        default Example I's lambda_3 (:func:`heaviside.spiral.example_i_term`).
+    coefficient : complex, optional
+        c, kept fixed while a and b move; default Example I's c3.
+    t_end : float
+        Length of the curves, s.
+
+    Returns
+    -------
+    heaviside.widgets.Panel
+    """
+    c3, lambda_3 = spiral.example_i_term()
+    a = round(lambda_3.real, 2) if a is None else a
+    b = round(lambda_3.imag, 2) if b is None else b
+    coefficient = c3 if coefficient is None else coefficient
+    times = np.linspace(0.0, t_end, 300)
+    marks = np.arange(0.0, t_end + 1e-9, 0.2)
+    fig, axes = widgets.live_figure(1, 3, figsize=(9.6, 3.3))
+    artists = construction_artists(axes)
+    moving = [ax.plot([], [], "s", ms=8, color=COLORS["forced"], zorder=5)[0] for ax in axes]
+    (radius,) = axes[1].plot([], [], color=COLORS["forced"], lw=1.0)
+    drawn = {}
+
+    def update(values):
+        root = complex(values["a"], values["b"])
+        now = values["t"]
+        if drawn.get("root") != root:  # a move of t alone moves only the point
+            draw_construction(axes, artists, coefficient, root, times, marks)
+            drawn["root"] = root
+        log_now = spiral.log_line(coefficient, root, now)
+        point_now = np.exp(log_now)
+        moving[0].set_data([log_now.real], [log_now.imag])
+        moving[1].set_data([point_now.real], [point_now.imag])
+        moving[2].set_data([now], [2 * point_now.real])
+        radius.set_data([0, point_now.real], [0, point_now.imag])
+        shape = "a circle (no damping)" if values["a"] == 0 else (
+            "a spiral winding in (damped)" if values["a"] < 0 else "a spiral winding out (unstable)")
+        return (f"t = {now:.2f} s: log term = {log_now.real:.3f} {log_now.imag:+.3f}i, "
+                f"term = {point_now.real:.4f} {point_now.imag:+.4f}i, pair sum = {2 * point_now.real:.4f}; "
+                f"{shape}")
+
+    controls = {
+        "t": widgets.slider("$t$", t, 0.0, t_end, 0.05, unit="s"),
+        "a": widgets.slider("$a$", a, -1.5, 0.3, 0.01, unit="1/s"),
+        "b": widgets.slider("$b$", b, 0.2, 4.0, 0.02, unit="rad/s"),
+    }
+    return widgets.Panel("Logarithmic construction (fig. 3): line, spiral and pair sum", controls, fig,
+                         update)

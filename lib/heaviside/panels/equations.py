@@ -1,0 +1,103 @@
+"""Panel for notebook 02: the stability quartic F(D) of (35) at the three tabulated flight speeds.
+
+Pick a flight condition from the report's derivative table and see F(D) = D^4 + aD^3 + bD^2 +
+cD + d change: its curve on the real axis, its real roots (where the curve crosses the axis),
+and the coefficients a, b, c, d in the readout.
+
+Public API
+----------
+flight_condition_panel
+    The panel (a selector of the tabulated speed).
+draw_quartic_on_real_axis
+    The static drawing: F(x) for real x with its real roots marked, optionally the printed (35a).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from heaviside import widgets
+from heaviside.airplane import load_airplane
+from heaviside.operators import stability_quartic
+from heaviside.plots import COLORS
+from heaviside.roots import real_axis_curve, roots
+
+__all__ = ["draw_quartic_on_real_axis", "flight_condition_panel"]
+
+_X = np.linspace(-7.0, 1.0, 400)     # real D, 1/s: wide enough for the large root at every speed
+_Y_LIMIT = 25.0                      # |F| shown; the quartic's growth beyond is not of interest
+
+
+def _real_roots(F) -> np.ndarray:
+    z = roots(F)
+    return z[z.imag == 0].real
+
+
+def draw_quartic_on_real_axis(ax, F, printed=None) -> dict:
+    """Draw F(x) for real x with its real roots on ``ax``; returns the artists by name.
+
+    Parameters
+    ----------
+    ax : matplotlib Axes
+    F : sequence of float
+        The quartic's coefficients, highest power first.
+    printed : sequence of float, optional
+        The report's printed (35a), drawn dashed for comparison.
+    """
+    ax.axhline(0.0, color="0.4", lw=0.8)
+    real = _real_roots(F)
+    artists = {
+        "F": ax.plot(_X, real_axis_curve(F, _X), color=COLORS["total"], label="$F(x)$ from the table")[0],
+        "roots": ax.plot(real, np.zeros_like(real), "o", color=COLORS["rolling"], ms=7,
+                         label="real roots")[0],
+    }
+    if printed is not None:
+        artists["printed"] = ax.plot(_X, real_axis_curve(printed, _X), ls="--", color=COLORS["reference"],
+                                     label="report's printed (35a)")[0]
+    ax.set_xlim(_X[0], _X[-1])
+    ax.set_ylim(-_Y_LIMIT, _Y_LIMIT)
+    ax.set_xlabel("real $D = x$ (1/s)")
+    ax.set_ylabel("$F(x)$ (1/s$^4$)")
+    ax.legend(loc="upper center", fontsize=8, ncols=3)
+    return artists
+
+
+def _coefficient_text(F, real: np.ndarray) -> str:
+    a, b, c, d = F[1:]
+    found = ", ".join(f"{x:.3f}" for x in real)
+    return (f"F(D) = D<sup>4</sup> {a:+.3f} D<sup>3</sup> {b:+.3f} D<sup>2</sup> {c:+.3f} D {d:+.3f}"
+            f" &nbsp;&nbsp; real roots: {found}")
+
+
+def flight_condition_panel(U0: float = 88.5):
+    """The stability quartic (35) at a chosen tabulated speed, on the real axis.
+
+    Parameters
+    ----------
+    U0 : float
+        Starting speed, ft/s: one of the table's 150, 88.5, 66.
+
+    Returns
+    -------
+    heaviside.widgets.Panel
+        One control, ``U0`` (a selector). The printed (35a), which belongs to 88.5 ft/s, is
+        drawn dashed throughout for comparison.
+    """
+    airplane = load_airplane()
+    speeds = {f"{row.U0:g} ft/s (C_L = {row.C_L:g}{', flaps down' if row.flaps_down else ''})": row.U0
+              for row in airplane.table}
+    airplane.derivatives(U0)          # a ValueError naming the tabulated speeds if U0 is not one
+    quartics = {speed: stability_quartic(airplane.derivatives(speed), airplane.g)
+                for speed in speeds.values()}
+    fig, ax = widgets.live_figure(figsize=(6.5, 3.4))
+    artists = draw_quartic_on_real_axis(ax, quartics[U0], printed=airplane.printed["example_I"]["F"])
+
+    def update(values: dict) -> str:
+        F = quartics[values["U0"]]
+        real = _real_roots(F)
+        artists["F"].set_ydata(real_axis_curve(F, _X))
+        artists["roots"].set_data(real, np.zeros_like(real))
+        return _coefficient_text(F, real)
+
+    controls = {"U0": widgets.dropdown("flight condition", speeds, value=U0)}
+    return widgets.Panel("The stability quartic F(D) of (35) at the tabulated speeds", controls, fig, update)

@@ -1,0 +1,104 @@
+"""Panel for notebook 01: pure rolling under a suddenly applied moment, the Appendix, eqs. (58)-(69).
+
+Move the damping in roll L_p and the applied acceleration L_0 and watch the rolling velocity
+p(t) = L_0/L_p (e^{L_p t} - 1) (66) rise to its steady value L_0/(-L_p) with the time
+constant 1/(-L_p).
+
+Public API
+----------
+pure_roll_panel
+    The panel (sliders L_p and L_0).
+draw_pure_roll
+    The static drawing: p(t), its steady value, the time constant and the initial slope.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from heaviside import widgets
+from heaviside.operators import pure_roll_rate
+from heaviside.plots import COLORS, label_time
+
+__all__ = ["draw_pure_roll", "pure_roll_panel"]
+
+_T_END = 4.0          # s, length of the time axis
+_ONE_MINUS_INV_E = 1.0 - math.exp(-1.0)   # fraction of the steady value reached after one time constant
+
+
+def draw_pure_roll(ax, t: np.ndarray) -> dict:
+    """Draw empty artists for the pure-roll figure on ``ax``; returns them by name.
+
+    The artists are: the curve p(t) of (66), the steady value L_0/(-L_p), the initial slope
+    L_0 t (the tangent at t = 0, which meets the steady value at t = 1/(-L_p)), and the point
+    reached after one time constant (63.2 % of the steady value).
+    """
+    artists = {
+        "p": ax.plot(t, np.zeros_like(t), color=COLORS["p"], label=r"$p(t)$, eq. (66)")[0],
+        "steady": ax.axhline(0.0, color=COLORS["forced"], ls="--", lw=1.2,
+                             label=r"steady value $L_0/(-L_p)$"),
+        "tangent": ax.plot([0, 0], [0, 0], color=COLORS["reference"], ls=":", lw=1.4,
+                           label=r"initial slope $L_0\,t$")[0],
+        "tau": ax.plot([], [], "o", color=COLORS["total"], ms=6,
+                       label=r"$t = 1/(-L_p)$: $1 - e^{-1}$ of steady")[0],
+    }
+    ax.set_xlim(0, t[-1])
+    label_time(ax, r"rolling velocity $p$ (rad/s)")
+    ax.legend(loc="lower right", fontsize=8)
+    return artists
+
+
+def update_pure_roll(artists: dict, ax, t: np.ndarray, L_p: float, L0: float) -> str:
+    """Set the pure-roll artists for L_p and L0 in place; return the readout text."""
+    p = pure_roll_rate(t, L_p, L0)
+    artists["p"].set_ydata(p)
+    if L_p < 0:
+        steady, tau = L0 / -L_p, 1.0 / -L_p
+        artists["steady"].set_ydata([steady, steady])
+        artists["steady"].set_visible(True)
+        artists["tangent"].set_data([0.0, tau], [0.0, steady])
+        inside = tau <= t[-1]
+        artists["tau"].set_data([tau] if inside else [], [_ONE_MINUS_INV_E * steady] if inside else [])
+        text = (f"steady roll rate L<sub>0</sub>/(&minus;L<sub>p</sub>) = {steady:.3f} rad/s; "
+                f"time constant 1/(&minus;L<sub>p</sub>) = {tau:.3f} s")
+    else:
+        artists["steady"].set_visible(False)
+        artists["tangent"].set_data([0.0, t[-1]], [0.0, L0 * t[-1]])
+        artists["tau"].set_data([], [])
+        text = ("L<sub>p</sub> = 0: no damping in roll, so no steady value: "
+                "p = L<sub>0</sub> t grows without limit")
+    extent = max(float(np.max(np.abs(p))), 1e-3) * 1.15
+    ax.set_ylim(-extent if L0 < 0 else -0.05 * extent, extent if L0 >= 0 else 0.05 * extent)
+    return text
+
+
+def pure_roll_panel(L_p: float = -3.23, L0: float = 1.68):
+    """Interactive pure rolling, eqs. (58)-(69): p(t) for chosen L_p and L_0.
+
+    Parameters
+    ----------
+    L_p : float
+        Damping in roll, 1/s, in [-6, 0] (the report's airplane: -3.23 at 88.5 ft/s).
+    L0 : float
+        Rolling acceleration of the applied moment, rad/s², in [-3, 3] (1.68 in (36)).
+
+    Returns
+    -------
+    heaviside.widgets.Panel
+        Controls ``L_p`` (first) and ``L0``. At L_p = 0 the readout says there is no steady value.
+    """
+    fig, ax = widgets.live_figure(figsize=(6.5, 3.4))
+    t = np.linspace(0.0, _T_END, 200)
+    artists = draw_pure_roll(ax, t)
+    controls = {
+        "L_p": widgets.slider(r"$L_p$", L_p, -6.0, 0.0, 0.01, unit="1/s"),
+        "L0": widgets.slider(r"$L_0$", L0, -3.0, 3.0, 0.01, unit="rad/s²"),
+    }
+
+    def update(values: dict) -> str:
+        return update_pure_roll(artists, ax, t, values["L_p"], values["L0"])
+
+    title = "Pure rolling under a suddenly applied moment, eqs. (58)-(69)"
+    return widgets.Panel(title, controls, fig, update)

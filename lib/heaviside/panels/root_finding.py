@@ -1,0 +1,162 @@
+"""Panel for notebook 03: the report's graphical trial for a complex root, fig. 2.
+
+Choose a trial root D = R e^{iθ} with two sliders; the terms of F(D) = D^4 + aD^3 + bD^2 +
+cD + d are drawn as vectors head to tail, and the gap between the chain's end and its start
+is F(D) itself. Turning θ changes the vectors' relative inclinations, changing R their relative
+lengths; the chain closes at a root. A second axes shows where the trial D sits on the map of
+fig. 1 (the zero contours of Re F and Im F, which cross at the roots).
+
+Public API
+----------
+vector_diagram_panel
+    The panel (sliders R and θ).
+draw_vector_chain, draw_trial_on_map
+    The static drawings: the chain of term vectors with its gap; the trial point on the map.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from matplotlib.ticker import MaxNLocator
+
+from heaviside import widgets
+from heaviside.airplane import load_airplane
+from heaviside.plots import COLORS
+from heaviside.roots import roots, vector_diagram, zero_contours
+
+__all__ = ["draw_trial_on_map", "draw_vector_chain", "vector_diagram_panel"]
+
+_TERM_COLORS = ("#1f77b4", "#2ca02c", "#9467bd", "#8c564b", "#17becf", "#bcbd22", "#7f7f7f")
+_MAP_X = np.linspace(-1.5, 0.5, 121)
+_MAP_Y = np.linspace(0.0, 3.0, 121)
+
+
+def _term_labels(n: int) -> list[str]:
+    names = ["", "a", "b", "c", "d", "e", "f"]
+    labels = []
+    for k in range(n + 1):
+        power = n - k
+        coefficient = names[k] if k else ""
+        labels.append(f"${coefficient}D^{power}$" if power > 1 else
+                      (f"${coefficient}D$" if power == 1 else f"${coefficient}$"))
+    return labels
+
+
+def _colour_key(degree: int) -> str:
+    """HTML key of the term colours for the readout: the terms D^n, aD^(n-1), ..., and the gap."""
+    names = [label.strip("$").replace("^", "<sup>") for label in _term_labels(degree)]
+    spans = [f"<span style='color:{_TERM_COLORS[k % len(_TERM_COLORS)]}'>&#9632; {name}"
+             f"{'</sup>' if '<sup>' in name else ''}</span>" for k, name in enumerate(names)]
+    return "arrows: " + " ".join(spans) + " <span style='color:#d62728'>&#9632; gap &minus;F(D)</span>"
+
+
+def draw_vector_chain(ax, diagram, legend: bool = True) -> dict:
+    """Draw the term vectors of a :class:`heaviside.roots.VectorDiagram` head to tail, and the gap.
+
+    With ``legend`` a key names each term (the live panel gives the key in its readout instead,
+    which is cheaper to redraw).
+
+    Returns the artists: ``terms`` (a quiver, one arrow per term), ``gap`` (a quiver, the arrow
+    from the chain's end back to the origin: what is missing for closure, -F(D)), ``vertices``.
+    """
+    starts, terms = diagram.vertices[:-1], diagram.terms
+    colors = [_TERM_COLORS[k % len(_TERM_COLORS)] for k in range(terms.size)]
+    artists = {
+        "terms": ax.quiver(starts.real, starts.imag, terms.real, terms.imag, color=colors, angles="xy",
+                           scale_units="xy", scale=1, width=0.012, zorder=3),
+        "gap": ax.quiver([diagram.gap.real], [diagram.gap.imag], [-diagram.gap.real], [-diagram.gap.imag],
+                         color="#d62728", angles="xy", scale_units="xy", scale=1, width=0.006, zorder=4),
+        "vertices": ax.plot(diagram.vertices.real, diagram.vertices.imag, ".", color="0.3", ms=4)[0],
+    }
+    if legend:
+        for k, label in enumerate(_term_labels(terms.size - 1)):
+            ax.plot([], [], color=colors[k], lw=3, label=label)
+        ax.plot([], [], color="#d62728", lw=1.5, label="gap $-F(D)$")
+        ax.legend(loc="upper left", fontsize=7, ncols=2, handlelength=1.2)
+    ax.plot([0], [0], "k+", ms=9)
+    ax.set_aspect("equal", adjustable="box")
+    ax.set_xlabel("real part (1/s$^4$)")
+    ax.set_ylabel("imaginary part (1/s$^4$)")
+    ax.xaxis.set_major_locator(MaxNLocator(5))
+    ax.yaxis.set_major_locator(MaxNLocator(5))
+    _fit_square(ax, diagram.vertices)
+    return artists
+
+
+def _fit_square(ax, points: np.ndarray) -> None:
+    """Square limits around the polygon (and the origin), so the aspect stays equal."""
+    xs, ys = np.append(points.real, 0.0), np.append(points.imag, 0.0)
+    centre = complex((xs.max() + xs.min()) / 2, (ys.max() + ys.min()) / 2)
+    half = 0.6 * max(xs.max() - xs.min(), ys.max() - ys.min(), 1e-6)
+    ax.set_xlim(centre.real - half, centre.real + half)
+    ax.set_ylim(centre.imag - half, centre.imag + half)
+
+
+def draw_trial_on_map(ax, F, trial: complex) -> dict:
+    """Draw the zero contours of Re F and Im F (fig. 1), the roots, and the trial D on ``ax``."""
+    contours = zero_contours(F, _MAP_X, _MAP_Y)
+    styles = (("real", COLORS["spiral"], "Re $F = 0$"), ("imag", COLORS["rolling"], "Im $F = 0$"))
+    for key, color, label in styles:
+        for k, line in enumerate(contours[key]):
+            ax.plot(line[:, 0], line[:, 1], color=color, lw=1.3, label=label if k == 0 else None)
+    z = roots(F)
+    shown = z[(z.real >= _MAP_X[0]) & (z.real <= _MAP_X[-1]) & (z.imag >= _MAP_Y[0]) & (z.imag <= _MAP_Y[-1])]
+    ax.plot(shown.real, shown.imag, "o", mfc="none", mec=COLORS["oscillation"], ms=10, label="root")
+    artists = {"trial": ax.plot([trial.real], [trial.imag], "x", color="#d62728", ms=9, mew=2,
+                                label="trial $D$")[0]}
+    ax.set_xlim(_MAP_X[0], _MAP_X[-1])
+    ax.set_ylim(_MAP_Y[0], _MAP_Y[-1])
+    ax.set_aspect("equal", adjustable="box")
+    ax.set_xlabel("$x$ (1/s)")
+    ax.set_ylabel("$y$ (1/s)")
+    ax.legend(loc="lower left", fontsize=7)
+    return artists
+
+
+def vector_diagram_panel(R: float = 1.5, theta: float = 1.5, F=None):
+    """The graphical trial of fig. 2: sliders for R and θ of D = R e^{iθ}, the chain of terms of F(D).
+
+    Parameters
+    ----------
+    R : float
+        Starting modulus of the trial root, 1/s, in [0.2, 3].
+    theta : float
+        Starting angle, rad, in [0, π].
+    F : sequence of float, optional
+        The polynomial, highest power first; default the report's printed (35a).
+
+    Returns
+    -------
+    heaviside.widgets.Panel
+        Controls ``R`` (first) and ``theta``; the readout prints D, F(D) and |F(D)|.
+    """
+    F = np.asarray(load_airplane().printed["example_I"]["F"] if F is None else F, dtype=float)
+    diagram = vector_diagram(F, R, theta)
+    fig, (chain_ax, map_ax) = widgets.live_figure(1, 2, figsize=(6.4, 3.2),
+                                                   gridspec_kw={"width_ratios": [1.2, 1]})
+    chain = draw_vector_chain(chain_ax, diagram, legend=False)
+    key = _colour_key(F.size - 1)
+    chain_ax.set_title("terms of $F(D)$ head to tail (cf. fig. 2)", fontsize=9)
+    trial = draw_trial_on_map(map_ax, F, diagram.trial)
+    map_ax.set_title("trial $D$ on the map of fig. 1", fontsize=9)
+
+    def update(values: dict) -> str:
+        diagram = vector_diagram(F, values["R"], values["theta"])
+        starts, gap = diagram.vertices[:-1], diagram.gap
+        chain["terms"].set_offsets(np.column_stack([starts.real, starts.imag]))
+        chain["terms"].set_UVC(diagram.terms.real, diagram.terms.imag)
+        chain["gap"].set_offsets([[gap.real, gap.imag]])
+        chain["gap"].set_UVC([-gap.real], [-gap.imag])
+        chain["vertices"].set_data(diagram.vertices.real, diagram.vertices.imag)
+        _fit_square(chain_ax, diagram.vertices)
+        trial["trial"].set_data([diagram.trial.real], [diagram.trial.imag])
+        D = diagram.trial
+        return (f"D = {values['R']:.3f} e<sup>{values['theta']:.3f} i</sup> = {D.real:.3f} {D.imag:+.3f} i"
+                f" &nbsp;&nbsp; gap F(D) = {gap.real:+.3f} {gap.imag:+.3f} i, |F(D)| = {abs(gap):.3f}"
+                f"<br>{key}")
+
+    controls = {
+        "R": widgets.slider("$R$", R, 0.2, 3.0, 0.005, unit="1/s"),
+        "theta": widgets.slider(r"$\theta$", theta, 0.0, float(np.pi), 0.002, unit="rad"),
+    }
+    return widgets.Panel("Vector diagram for a trial root D = R e^{iθ} (fig. 2)", controls, fig, update)

@@ -6,7 +6,6 @@ import math
 import numpy as np
 import pytest
 
-from heaviside import spiral
 from heaviside.panels import expansion as expansion_panels
 from heaviside.panels import gusts as gust_panels
 from heaviside.panels import spiral as spiral_panels
@@ -56,7 +55,7 @@ def test_input_response_panel_rejects_an_unknown_form():
 
 def test_spiral_panel_moves_the_point_along_line_and_spiral_together():
     panel = spiral_panels.spiral_panel(t=0.0)
-    coefficient, _ = spiral.example_i_term()
+    coefficient, _ = spiral_panels.example_i_term()
     panel.set(t=1.0)
     log_point = panel.figure.axes[0].get_lines()[-1].get_xydata()[0]
     plane_point = panel.figure.axes[1].get_lines()[-2].get_xydata()[0]

@@ -25,8 +25,6 @@ pair_sum
     ``2 Re(c e^{lambda t})``: the sum over a conjugate pair, "doubling the abscissas", eq. (20).
 forced_circle
     ``f(in)/F(in) e^{int}``: the circle of the forced term of eqs. (21)-(22).
-example_i_term
-    Example I's complex root lambda_3 and its coefficient, from the printed (35a) and (36).
 """
 
 from __future__ import annotations
@@ -36,11 +34,7 @@ import numbers
 
 import numpy as np
 
-from heaviside.airplane import Airplane, load_airplane
-from heaviside.roots import roots
-
-__all__ = ["example_i_term", "forced_circle", "log_line", "pair_sum", "polar", "spiral_points",
-           "step_coefficient"]
+__all__ = ["forced_circle", "log_line", "pair_sum", "polar", "spiral_points", "step_coefficient"]
 
 
 def _complex(value: object, name: str) -> complex:
@@ -152,23 +146,3 @@ def forced_circle(f, F, n: float, t):
     ratio = np.polyval(np.asarray(f, dtype=float), 1j * n) / denominator
     return ratio * np.exp(1j * n * np.asarray(t, dtype=float))
 
-
-def example_i_term(airplane: Airplane | None = None) -> tuple[complex, complex]:
-    """Example I's complex term: ``(c3, lambda_3)`` from the report's printed polynomials, (35a)-(46).
-
-    The numerator is ``f1 L0 + f2 N0`` with the printed f1, f2 of (35a) and L0, N0 of (36), F is the
-    printed quartic of (35a), lambda_3 its root with positive imaginary part (38), and
-    ``c3 = (f1 L0 + f2 N0)(lambda_3) / (lambda_3 F'(lambda_3))``, the quotient of (44) and (45).
-
-    Parameters
-    ----------
-    airplane : Airplane, optional
-        Default: :func:`heaviside.airplane.load_airplane`.
-    """
-    printed = (airplane or load_airplane()).printed["example_I"]
-    numerator = np.polyadd(printed["L0"] * np.asarray(printed["f1"], dtype=float),
-                           printed["N0"] * np.asarray(printed["f2"], dtype=float))
-    upper = [z for z in roots(printed["F"]) if z.imag > 0]
-    if len(upper) != 1:
-        raise ValueError(f"printed_results.example_I.F: expected one complex pair of roots; got {upper}")
-    return step_coefficient(numerator, printed["F"], upper[0]), complex(upper[0])

@@ -12,6 +12,8 @@ spiral_panel
 construction_artists, draw_construction
     The construction on three axes (log plane, complex plane, doubled abscissas); also used for
     the notebook's static figure 3.
+example_i_term
+    Example I's complex root lambda_3 and its coefficient c3, from the report's printed polynomials.
 """
 
 from __future__ import annotations
@@ -19,9 +21,10 @@ from __future__ import annotations
 import numpy as np
 
 from heaviside import spiral, widgets
+from heaviside.examples import example_one
 from heaviside.plots import COLORS, label_time
 
-__all__ = ["construction_artists", "draw_construction", "spiral_panel"]
+__all__ = ["construction_artists", "draw_construction", "example_i_term", "spiral_panel"]
 
 
 def _style_axes(log_ax, plane_ax, sum_ax) -> None:
@@ -89,6 +92,13 @@ def _set_limits(ax, x: np.ndarray, y: np.ndarray) -> None:
     ax.set_ylim(y.min() - pad_y, y.max() + pad_y)
 
 
+def example_i_term() -> tuple[complex, complex]:
+    """Example I's ``(c3, lambda_3)`` from the printed (35a), (36): the quotient of (44) by (45)."""
+    example = example_one(source="printed")
+    lambda_3 = next(z for z in example.roots() if z.imag > 0)
+    return example.coefficient(lambda_3), complex(lambda_3)
+
+
 def spiral_panel(t: float = 0.6, a: float | None = None, b: float | None = None,
                  coefficient: complex | None = None, t_end: float = 3.0):
     """The construction of fig. 3 for ``c e^{lambda t}``, ``lambda = a + ib``, with a moving point.
@@ -99,7 +109,7 @@ def spiral_panel(t: float = 0.6, a: float | None = None, b: float | None = None,
         The moving point's time, s, in [0, t_end].
     a, b : float, optional
         Real part (1/s, in [-1.5, 0.3]) and imaginary part (rad/s, in [0.2, 4]) of the root;
-        default Example I's lambda_3 (:func:`heaviside.spiral.example_i_term`).
+        default Example I's lambda_3, from the report's printed (35a).
     coefficient : complex, optional
         c, kept fixed while a and b move; default Example I's c3.
     t_end : float
@@ -109,7 +119,7 @@ def spiral_panel(t: float = 0.6, a: float | None = None, b: float | None = None,
     -------
     heaviside.widgets.Panel
     """
-    c3, lambda_3 = spiral.example_i_term()
+    c3, lambda_3 = example_i_term()
     a = round(lambda_3.real, 2) if a is None else a
     b = round(lambda_3.imag, 2) if b is None else b
     coefficient = c3 if coefficient is None else coefficient

@@ -235,7 +235,8 @@ def _cluster_terms(P: np.ndarray, nodes: np.ndarray, others: np.ndarray) -> tupl
             ratio ** (q + 1) > _EPS or (rho * HORIZON) ** (q + 1) / math.factorial(q + 1) > _EPS
         ):
             q += 1
-        t_valid = (math.factorial(q + 1) * _EPS) ** (1.0 / (q + 1)) / rho
+        log_t = math.log(math.factorial(q + 1) * _EPS) / (q + 1) - math.log(rho)
+        t_valid = math.inf if log_t > 700 else math.exp(log_t)
     K = m - 1 + q
     g = _taylor_of_polynomial(P, sigma, K)
     for zj in others:  # divide the series by (s - z_j) = (sigma - z_j) + (s - sigma)

@@ -49,6 +49,7 @@ __all__ = [
 
 _NEWTON_STEPS = 3
 _EPS = float(np.finfo(float).eps)
+_INF = float("inf")
 
 
 def _as_real_coefficients(F, name: str = "F", allow_zero: bool = False) -> np.ndarray:
@@ -60,6 +61,16 @@ def _as_real_coefficients(F, name: str = "F", allow_zero: bool = False) -> np.nd
     expected = "polynomial coefficients in D, highest power first, finite numbers"
     if isinstance(F, np.ndarray) and F.ndim == 1 and F.dtype.kind in "fiuc":
         arr = F
+    elif F and type(F) in (list, tuple) and all(type(c) in (float, int) for c in F):
+        # the common case, checked in plain Python (numpy's overhead dominates for 5 numbers)
+        if not all(-_INF < c < _INF for c in F):
+            raise ValueError(f"{name}: expected {expected}; got NaN or infinite coefficients in {F!r}")
+        k = next((i for i, c in enumerate(F) if c != 0), None)
+        if k is None:
+            if allow_zero:
+                return np.zeros(1)
+            raise ValueError(f"{name}: expected {expected} with a non-zero leading term; got all zeros {F!r}")
+        return np.array(F[k:], dtype=float)
     else:
         if isinstance(F, (str, bytes)):
             raise ValueError(f"{name}: expected {expected}; got the string {F!r}")

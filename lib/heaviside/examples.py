@@ -107,7 +107,7 @@ class ExampleOne:
 
     def numerator(self) -> np.ndarray:
         """f1 L0 + f2 N0 as coefficients in lambda, eq. (41)."""
-        return np.polyadd(self.L0 * np.asarray(self.f1), self.N0 * np.asarray(self.f2))
+        return np.polyadd(self.L0 * self.f1, self.N0 * self.f2)
 
     def lambda_F_prime(self) -> np.ndarray:
         """lambda F'(lambda) as coefficients, eq. (41)."""
@@ -175,7 +175,8 @@ def roll_rate(f1: Sequence[float], f2: Sequence[float], F: Sequence[float], L0: 
               = \\sum_{\\lambda} \\frac{f_1(\\lambda) L_0 + f_2(\\lambda) N_0}
                 {\\lambda F'(\\lambda)} e^{\\lambda t}
 
-    (the steady term vanishes because f1(0) = f2(0) = 0, (41)).
+    (the steady term vanishes because f1(0) = f2(0) = 0, (41)). One expansion of the combined
+    numerator f1 L0 + f2 N0, as the report does in (41), so the roots are found once.
 
     Parameters
     ----------
@@ -189,7 +190,8 @@ def roll_rate(f1: Sequence[float], f2: Sequence[float], F: Sequence[float], L0: 
     heaviside.Response
         p(t) in rad/s.
     """
-    return step(f1, F, L0) + step(f2, F, N0)
+    numerator = np.polyadd(L0 * np.asarray(f1, dtype=float), N0 * np.asarray(f2, dtype=float))
+    return step(numerator, F)
 
 
 def mode_parts(response: Response, quartic_roots: Sequence[complex]) -> dict[str, Response | None]:
@@ -207,8 +209,9 @@ def mode_parts(response: Response, quartic_roots: Sequence[complex]) -> dict[str
     dict
         Keys "rolling", "spiral", "oscillation", "forced" (the :data:`heaviside.plots.COLORS`
         keys): the sum of the parts of that family, or None where the family has no part
-        (e.g. no forced part when f(0) = 0). When rolling and spiral merge into a pair, that
-        pair is the "spiral" part and "rolling" is None.
+        (e.g. no forced part when f(0) = 0). A root that is also the input's pole (a root at 0
+        under a step: resonance) stays with its mode. When rolling and spiral merge into a pair,
+        that pair is the "spiral" part and "rolling" is None.
     """
     family_of = {}
     for mode in lateral_modes(quartic_roots):
@@ -216,7 +219,7 @@ def mode_parts(response: Response, quartic_roots: Sequence[complex]) -> dict[str
             family_of[root] = MODE_FAMILIES[mode.name]
     parts: dict[str, Response | None] = dict.fromkeys(("rolling", "spiral", "oscillation", "forced"))
     for part in response.components():
-        if part.pole is None or part.kind == "resonance":
+        if part.pole is None:
             family = "forced"
         else:
             family = family_of[min(family_of, key=lambda root, pole=part.pole: abs(root - pole))]

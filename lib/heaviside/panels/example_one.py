@@ -1,0 +1,176 @@
+"""Panel for notebook 07: Example I live, NACA Report 560 eqs. (30)-(46), fig. 6.
+
+Move a stability derivative (or pick another tabulated flight condition, or change the aileron
+and adverse-yaw coefficients) and watch the rate of roll after the sudden aileron deflection,
+its parts per mode (rolling subsidence, spiral, lateral oscillation) and the four roots of the
+stability quartic (35) in the complex plane move together. A root crossing into the right
+half-plane is a mode turning divergent.
+
+Public API
+----------
+example_one_panel
+    The panel: sliders U0 L_v, L_p, L_r, U0 N_v, N_p, N_r, C_l, C_n and a flight-condition selector.
+draw_roll_rate_axes, draw_root_plane
+    Plain drawing helpers: the artists the panel updates in place.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from heaviside import widgets
+from heaviside.airplane import LateralDerivatives, load_airplane
+from heaviside.examples import MODE_FAMILIES, example_one, mode_parts
+from heaviside.modes import lateral_modes
+from heaviside.plots import COLORS, label_time
+
+__all__ = ["draw_roll_rate_axes", "draw_root_plane", "example_one_panel"]
+
+PARTS = ("rolling", "spiral", "oscillation")
+_PART_LABELS = {"rolling": "rolling subsidence", "spiral": "spiral", "oscillation": "lateral oscillation"}
+# Slider ranges: each covers the three tabulated conditions and the sign changes that matter
+# (the spiral root crosses zero as U0 L_v or L_r moves; the oscillation goes unstable as N_r rises).
+_RANGES = {
+    "U0_L_v": (r"$U_0 L_v$", -8.0, 2.0, 0.01, "1/s²"),
+    "L_p": (r"$L_p$", -8.0, -0.1, 0.01, "1/s"),
+    "L_r": (r"$L_r$", -1.0, 4.0, 0.01, "1/s"),
+    "U0_N_v": (r"$U_0 N_v$", -2.0, 8.0, 0.01, "1/s²"),
+    "N_p": (r"$N_p$", -1.5, 1.0, 0.005, "1/s"),
+    "N_r": (r"$N_r$", -3.0, 1.0, 0.005, "1/s"),
+    "C_l": (r"$C_l$", -0.1, 0.1, 0.005, ""),
+    "C_n": (r"$C_n$", -0.05, 0.05, 0.001, ""),
+}
+
+
+def draw_roll_rate_axes(ax, t: np.ndarray) -> dict:
+    """The fig. 6 axes: the resultant rate of roll and one line per mode; returns the lines by key."""
+    lines = {key: ax.plot(t, np.zeros_like(t), color=COLORS[key], lw=1.3, label=_PART_LABELS[key])[0]
+             for key in PARTS}
+    lines["total"] = ax.plot(t, np.zeros_like(t), color=COLORS["total"], lw=2.2, label="rate of roll $p$")[0]
+    ax.axhline(0.0, color="0.5", lw=0.7)
+    ax.set_xlim(t[0], t[-1])
+    label_time(ax, "$p$ (rad/s)")
+    ax.legend(loc="lower right", fontsize=7, ncol=2)
+    return lines
+
+
+def draw_root_plane(ax):
+    """The complex plane of the roots of F(D) = 0, right half-plane shaded; returns the scatter."""
+    ax.axvspan(0.0, 50.0, color=COLORS["oscillation"], alpha=0.08, lw=0)
+    ax.axvline(0.0, color="0.4", lw=0.8)
+    ax.axhline(0.0, color="0.6", lw=0.6)
+    ax.set_xlabel(r"Re $\lambda$ (1/s)")
+    ax.set_ylabel(r"Im $\lambda$ (1/s)")
+    ax.set_title("roots of $F(D)=0$ (35)", fontsize=9)
+    return ax.scatter(np.zeros(4), np.zeros(4), s=40, zorder=3)
+
+
+def _condition_options(plane) -> dict[str, float]:
+    return {f"{row.U0:g} ft/s, C_L = {row.C_L:g}" + (" (flaps down)" if row.flaps_down else ""): row.U0
+            for row in plane.table}
+
+
+def _tabulated_values(plane, U0: float) -> dict[str, float]:
+    row = plane.derivatives(U0)
+    return {"U0_L_v": row.U0 * row.L_v, "L_p": row.L_p, "L_r": row.L_r, "U0_N_v": row.U0 * row.N_v,
+            "N_p": row.N_p, "N_r": row.N_r}
+
+
+def _mode_colors(roots) -> tuple[np.ndarray, list[str]]:
+    """Root positions and their mode colours, and the readout lines naming the modes."""
+    points, colors, text = [], [], []
+    for mode in lateral_modes(roots):
+        key = MODE_FAMILIES[mode.name]
+        for root in mode.roots:
+            points.append((root.real, root.imag))
+            colors.append(COLORS[key])
+        text.append(mode.describe())
+    return np.array(points), colors, text
+
+
+def example_one_panel(U0_L_v: float = -1.11, L_p: float = -3.23, L_r: float = 1.88, U0_N_v: float = 2.04,
+                      N_p: float = -0.301, N_r: float = -0.663, C_l: float = 0.04, C_n: float = -0.01,
+                      U0: float = 88.5, t_end: float = 6.0):
+    """Example I live: the rate of roll after a sudden aileron deflection, eqs. (30)-(40), fig. 6.
+
+    Parameters
+    ----------
+    U0_L_v, L_p, L_r, U0_N_v, N_p, N_r : float
+        Starting stability derivatives (1/s² for the U0-products, 1/s for the others); default
+        the table's row at 88.5 ft/s.
+    C_l, C_n : float
+        Rolling- and yawing-moment coefficients of the controls (0.04 and -0.01 in Example I).
+    U0 : float
+        The starting flight condition: a tabulated speed (150, 88.5 or 66 ft/s). Choosing another
+        condition in the selector resets the derivative sliders to its row.
+    t_end : float
+        Length of the time axis, s.
+
+    Returns
+    -------
+    heaviside.widgets.Panel
+    """
+    plane = load_airplane()
+    options = _condition_options(plane)
+    plane.derivatives(U0)  # a clear error for a speed that is not tabulated
+    t = np.linspace(0.0, t_end, 240)
+    fig, (ax, ax_roots) = widgets.live_figure(1, 2, figsize=(7.6, 3.2), width_ratios=[1.6, 1.0])
+    lines = draw_roll_rate_axes(ax, t)
+    markers = draw_root_plane(ax_roots)
+    state = {"U0": U0, "resetting": False}
+    controls = {name: widgets.slider(label, value, low, high, step, unit=unit)
+                for (name, (label, low, high, step, unit)), value in
+                zip(_RANGES.items(), (U0_L_v, L_p, L_r, U0_N_v, N_p, N_r, C_l, C_n), strict=True)}
+    controls["condition"] = widgets.dropdown("flight condition", options, U0)
+
+    def reset_to_condition(speed):
+        state["resetting"] = True
+        try:
+            for name, value in _tabulated_values(plane, speed).items():
+                controls[name].value = value
+        finally:
+            state["resetting"] = False
+        state["U0"] = speed
+
+    def update(values):
+        if state["resetting"]:
+            return "resetting the derivatives to the table…"
+        if values["condition"] != state["U0"]:
+            reset_to_condition(values["condition"])
+            values = {name: control.value for name, control in controls.items()}
+        speed = state["U0"]
+        derivs = LateralDerivatives(U0=speed, L_v=values["U0_L_v"] / speed, L_p=values["L_p"],
+                                    L_r=values["L_r"], N_v=values["U0_N_v"] / speed, N_p=values["N_p"],
+                                    N_r=values["N_r"])
+        example = example_one(plane, derivatives=derivs, C_l=values["C_l"], C_n=values["C_n"])
+        roots = example.roots()
+        response = example.roll_rate()
+        parts = mode_parts(response, roots)
+        total = response(t)
+        shown = [total]
+        for key in PARTS:
+            y = parts[key](t) if parts[key] is not None else np.full_like(t, np.nan)
+            lines[key].set_ydata(y)
+            shown.append(y)
+        lines["total"].set_ydata(total)
+        _set_limits(ax, np.concatenate(shown))
+        points, colors, text = _mode_colors(roots)
+        markers.set_offsets(points)
+        markers.set_facecolors(colors)
+        ax_roots.set_xlim(min(-4.0, points[:, 0].min() - 0.5), max(1.0, points[:, 0].max() + 0.5))
+        limit = max(2.5, np.abs(points[:, 1]).max() + 0.5)
+        ax_roots.set_ylim(-limit, limit)
+        head = (f"L0 = {example.L0:.3f}, N0 = {example.N0:.3f} rad/s² (31); "
+                f"F(D) = D⁴ {example.F[1]:+.3f}D³ {example.F[2]:+.3f}D² {example.F[3]:+.3f}D "
+                f"{example.F[4]:+.3f} (35)")
+        return "<br>".join([head, *text])
+
+    return widgets.Panel("Example I: rolling after a sudden aileron deflection (cf. fig. 6)", controls, fig,
+                         update)
+
+
+def _set_limits(ax, values: np.ndarray) -> None:
+    finite = values[np.isfinite(values)]
+    low, high = (float(finite.min()), float(finite.max())) if finite.size else (-1.0, 1.0)
+    pad = 0.08 * max(high - low, 1e-3)
+    ax.set_ylim(low - pad, high + pad)

@@ -326,7 +326,7 @@ def _is_conjugate_closed(amps: np.ndarray, exps: np.ndarray) -> bool:
 def _expand(f, F, z, amps, exps) -> Response:
     """The expansion proper, on validated input."""
     real = _is_conjugate_closed(amps, exps)
-    if not np.any(f) or exps.size == 0:
+    if not f.any() or exps.size == 0:
         return Response([], real=real)
     nodes = np.concatenate([z, exps])
     from_input = np.arange(nodes.size) >= z.size
@@ -334,13 +334,12 @@ def _expand(f, F, z, amps, exps) -> Response:
     groups = _clusters(nodes)
     terms, t_valid = [], math.inf
     Pl, nl = P.tolist(), nodes.tolist()
-    for g in groups:  # isolated poles: the residue P(z_i) / prod_{j != i} (z_i - z_j)
+    for g in groups:  # isolated poles: the residue P(z_i) / prod_{j != i} (z_i - z_j), eq. (6)
         if g.size == 1:
             i = int(g[0])
             zi, den = nl[i], 1.0
-            for j, zj in enumerate(nl):
-                if j != i:
-                    den *= zi - zj
+            for zj in nl[:i] + nl[i + 1 :]:
+                den *= zi - zj
             terms.append(_Term(zi, np.array([_horner(Pl, zi) / den]), "input" if i >= z.size else "root"))
     for g in groups:
         if g.size == 1:

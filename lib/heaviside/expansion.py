@@ -24,6 +24,15 @@ Response
     The result: callable ``r(t)``, the expansion ``r.terms``, the per-root parts
     ``r.components()`` (the separate curves of fig. 6), and superposition.
 
+Example
+-------
+>>> import heaviside as hv
+>>> r = hv.step([1.0], [1, 3, 2])      # 1/((D+1)(D+2)) 1(t) = 1/2 - e^{-t} + e^{-2t}/2
+>>> [(p.real, round(float(c[0]), 12)) for p, c in r.terms]
+[(-2.0, 0.5), (-1.0, -1.0), (0.0, 0.5)]
+>>> [part.label for part in r.components()]
+['λ = -2', 'λ = -1', 'forced']
+
 Method
 ------
 Every input is written as ``u(t) = sum_k a_k e^{s_k t}``, so the transform of the response is
@@ -446,7 +455,7 @@ class Response:
         self.t_valid = t_valid
         self.label = label
         self.kind = kind
-        self.pole = self._terms[-1].pole if self._terms else None
+        self.pole = None
         self._compiled = None
 
     # -- the expansion ---------------------------------------------------------------
@@ -465,9 +474,9 @@ class Response:
         Returns
         -------
         list of Response
-            One part per real root, one per conjugate pair (both poles together), one per
-            resonance (a root that is also an input exponent), and one for the input's own poles
-            (the steady or forced part), in that order, each sorted by pole. Each part has
+            One part per real root and one per conjugate pair (both poles together), sorted by
+            pole; then one per resonance (a root that is also an input exponent); last, one for
+            the input's own poles (the steady or forced part), if it is not zero. Each part has
             ``.label`` (e.g. ``'λ = -3.413'``, ``'λ = -0.290 ± 1.761i'``, ``'forced'``),
             ``.kind`` (``'root'``, ``'pair'``, ``'resonance'``, ``'forced'``) and ``.pole``
             (the root; for a pair the one with positive imaginary part; None for the forced part).

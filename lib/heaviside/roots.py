@@ -120,13 +120,17 @@ def _polish(F: np.ndarray, z: list, steps: int = _NEWTON_STEPS) -> list:
     c = F.tolist()
     out = []
     for i, zi in enumerate(z):
-        gap = min((abs(zi - w) for j, w in enumerate(z) if j != i), default=float("inf"))
+        gap = None
         p, dp = _horner2(c, zi)
         for _ in range(steps):
             if dp == 0 or p == 0:
                 break
             step = p / dp
-            if abs(step) > 1e-3 * gap or abs(step) <= _EPS * abs(zi):
+            if abs(step) <= _EPS * abs(zi):
+                break
+            if gap is None:
+                gap = min((abs(zi - w) for w in z[:i] + z[i + 1 :]), default=_INF)
+            if abs(step) > 1e-3 * gap:
                 break
             znew = zi - step
             pnew, dpnew = _horner2(c, znew)

@@ -14,6 +14,13 @@ Modules
 -------
 airplane
     The report's airplane, read from ``data/airplane_1600lb.yaml`` (eqs. (30)-(31)).
+expansion
+    Heaviside's expansion theorem: responses of f(D)/F(D) to steps, exponentials, sines and their
+    sums (eqs. (6)-(10)).
+roots
+    The report's ways of finding the roots of F(D) = 0 (eqs. (11)-(12), figs. 1-2). Note that
+    ``heaviside.roots`` is the *function* ``roots(F)``; the module is ``heaviside.roots`` only
+    in ``from heaviside.roots import ...``.
 operators
     Equations of motion in D, Cramer's rule, F(D) and f(D) (eqs. (2)-(5), (30)-(35), (51)-(53),
     (58)-(69)).
@@ -63,6 +70,9 @@ from heaviside.operators import (
     unit_function,
 )
 
+# The function shadows the submodule's attribute on purpose: hv.roots(F) is the polished roots.
+from heaviside.roots import roots
+
 __all__ = [
     "CLUSTER_RTOL",
     "DEFAULT_AIRPLANE_PATH",
@@ -89,6 +99,7 @@ __all__ = [
     "persistent_gust",
     "pure_roll_rate",
     "roll_rate_numerators",
+    "roots",
     "sideslip_turn_equations",
     "sideslip_turn_operators",
     "sine",

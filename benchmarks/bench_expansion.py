@@ -102,7 +102,7 @@ def main():
     rows["solve_ivp DOP853 rtol=1e-10"] = (best(ivp, repeat=3), ivp())
 
     # -- the floor: bare numpy exps and cos/sin for the four modes --------------------
-    lam = hv.roots.roots(F)
+    lam = hv.roots(F)
     real = lam[lam.imag == 0].real
     a, bb = lam[lam.imag > 0][0].real, lam[lam.imag > 0][0].imag
 
@@ -132,7 +132,7 @@ def main():
     nl, Fl = num.tolist(), F.tolist()
     t_build = best(lambda: hv.step(nl, Fl), number=2000)
     t_build2 = best(lambda: hv.step(f1, Fl, pr["L0"]) + hv.step(f2, Fl, pr["N0"]), number=1000)
-    t_roots = best(lambda: hv.roots.roots(Fl), number=2000)
+    t_roots = best(lambda: hv.roots(Fl), number=2000)
     t_sine = best(lambda: hv.sine(nl, Fl, 1.0), number=2000)
     print(f"\nbuild, degree 4, step(num, F):              {t_build * 1e6:6.1f} us  (target <= 100)")
     print(f"  of which roots(F):                         {t_roots * 1e6:6.1f} us")

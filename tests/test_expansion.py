@@ -366,7 +366,7 @@ def test_superposition_of_sines_is_eq10():
 def example_I():
     pr = hv.load_airplane().printed["example_I"]
     p = hv.step(pr["f1"], pr["F"], pr["L0"]) + hv.step(pr["f2"], pr["F"], pr["N0"])  # eq. (40)
-    lam = hv.roots.roots(pr["F"])
+    lam = hv.roots(pr["F"])
     num = np.polyadd(np.multiply(pr["L0"], pr["f1"]), np.multiply(pr["N0"], pr["f2"]))
     lFp = np.polymul([1, 0], np.polyder(pr["F"]))
     lam3 = lam[np.argmax(lam.imag)]

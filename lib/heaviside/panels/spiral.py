@@ -19,6 +19,7 @@ example_i_term
 from __future__ import annotations
 
 import numpy as np
+from matplotlib.ticker import MaxNLocator
 
 from heaviside import spiral, widgets
 from heaviside.examples import example_one
@@ -35,6 +36,7 @@ def _style_axes(log_ax, plane_ax, sum_ax) -> None:
     plane_ax.set_ylabel(r"imaginary part")
     plane_ax.set_title(r"spiral $c\,e^{\lambda t}$ (18)-(19)", fontsize=9)
     plane_ax.set_aspect("equal", adjustable="box")
+    plane_ax.xaxis.set_major_locator(MaxNLocator(4))
     plane_ax.axhline(0, color="0.5", lw=0.6)
     plane_ax.axvline(0, color="0.5", lw=0.6)
     label_time(sum_ax, r"$2\,\mathrm{Re}\,c\,e^{\lambda t}$")

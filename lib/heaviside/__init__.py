@@ -24,6 +24,9 @@ roots
 operators
     Equations of motion in D, Cramer's rule, F(D) and f(D) (eqs. (2)-(5), (30)-(35), (51)-(53),
     (58)-(69)).
+examples, modes, stepwise
+    The worked examples I and II assembled from the data, with the audit of Example I (eqs.
+    (30)-(57), figs. 6-7); naming the modes of a set of roots; the step-by-step integration.
 plots, widgets
     Figure style and the interactive-panel machinery shared by the notebooks.
 """
@@ -48,6 +51,7 @@ from heaviside.disturbances import (
     transient_gust,
     turn_control_accelerations,
 )
+from heaviside.examples import ExampleOne, ExampleTwo, audit_example_one, example_one, example_two
 from heaviside.expansion import (
     CLUSTER_RTOL,
     ExpansionError,
@@ -58,6 +62,7 @@ from heaviside.expansion import (
     sine,
     step,
 )
+from heaviside.modes import Mode, lateral_modes, mode_of
 from heaviside.operators import (
     cramer,
     lateral_equations,
@@ -72,6 +77,7 @@ from heaviside.operators import (
 
 # The function shadows the submodule's attribute on purpose: hv.roots(F) is the polished roots.
 from heaviside.roots import roots
+from heaviside.stepwise import LateralHistory, lateral_step_by_step, step_by_step
 
 __all__ = [
     "CLUSTER_RTOL",
@@ -79,21 +85,31 @@ __all__ = [
     "Airplane",
     "AirplaneDataError",
     "Disturbance",
+    "ExampleOne",
+    "ExampleTwo",
     "ExpansionError",
     "LateralDerivatives",
+    "LateralHistory",
+    "Mode",
     "Response",
+    "audit_example_one",
     "bank_from_specification",
     "bank_maneuver",
     "control_lag",
     "cosine",
     "cramer",
+    "example_one",
+    "example_two",
     "expand",
     "exponential",
     "gust_numerator",
     "lateral_equations",
+    "lateral_modes",
     "lateral_state_space",
+    "lateral_step_by_step",
     "level_turn_bank",
     "load_airplane",
+    "mode_of",
     "peaked_gust",
     "perfect_turn_yaw_rate",
     "persistent_gust",
@@ -105,6 +121,7 @@ __all__ = [
     "sine",
     "stability_quartic",
     "step",
+    "step_by_step",
     "transient_gust",
     "turn_control_accelerations",
     "unit_function",

@@ -4,13 +4,15 @@ Test polynomials are built from chosen roots (np.poly), so the expected roots ar
 
 from __future__ import annotations
 
+import importlib
 import math
 
 import numpy as np
 import pytest
 
 import heaviside as hv
-from heaviside import roots as rf
+
+rf = importlib.import_module("heaviside.roots")   # the module; hv.roots is the function
 
 PRINTED = hv.load_airplane().printed["example_I"]
 

@@ -19,6 +19,7 @@ import math
 import numpy as np
 
 from heaviside import widgets
+from heaviside.airplane import load_airplane
 from heaviside.examples import example_two
 from heaviside.plots import COLORS, label_time
 
@@ -79,6 +80,7 @@ def example_two_panel(N_r: float = -0.712, U0_N_v: float = 2.40, N_p: float = -0
     -------
     heaviside.widgets.Panel
     """
+    plane = load_airplane()
     t = np.linspace(0.0, t_end, 300)
     fig, (ax_bank, ax_slip) = widgets.live_figure(1, 2, figsize=(7.6, 3.0))
     lines = draw_maneuver_axes(ax_bank, ax_slip, t)
@@ -91,7 +93,7 @@ def example_two_panel(N_r: float = -0.712, U0_N_v: float = 2.40, N_p: float = -0
     }
 
     def update(values):
-        example = example_two(N_r=values["N_r"], U0_N_v=values["U0_N_v"], N_p=values["N_p"],
+        example = example_two(plane, N_r=values["N_r"], U0_N_v=values["U0_N_v"], N_p=values["N_p"],
                               phi_max_deg=values["phi_max"], T=values["T"])
         bank = np.degrees(np.where(t <= example.duration, example.bank(t), 0.0))
         beta = np.degrees(example.sideslip_angle(t))

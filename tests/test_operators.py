@@ -268,3 +268,11 @@ def test_pure_roll_rate_agrees_with_the_expansion_theorem_67_69():
 def test_pure_roll_rate_rejects_non_finite_parameters(name, args):
     with pytest.raises(ValueError, match=f"{name} must be a finite number"):
         hv.pure_roll_rate([1.0], *args)
+
+
+def test_cached_lateral_equations_cannot_be_altered_by_a_caller():
+    system = hv.lateral_equations().operational
+    with pytest.raises(TypeError):
+        system.matrix[0, 0] = 0
+    with pytest.raises(TypeError):
+        hv.cramer(system).numerators[0, 0] = 0

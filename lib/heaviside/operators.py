@@ -83,10 +83,10 @@ class OperationalSystem:
 
     Attributes
     ----------
-    matrix : sympy.Matrix, shape (n, n)
+    matrix : sympy.ImmutableMatrix, shape (n, n)
         ``M(D)``: entry ``[i, j]`` is the polynomial in :data:`D` multiplying variable ``j``
         in equation ``i``.
-    forcing : sympy.Matrix, shape (n, m)
+    forcing : sympy.ImmutableMatrix, shape (n, m)
         ``B``: entry ``[i, k]`` multiplies disturbance ``k`` on the right of equation ``i``.
     variables : tuple of sympy.Symbol, length n
     disturbances : tuple of sympy.Symbol, length m
@@ -116,7 +116,7 @@ class CramerSolution:
     Attributes
     ----------
     system : OperationalSystem
-    numerators : sympy.Matrix, shape (n, m)
+    numerators : sympy.ImmutableMatrix, shape (n, m)
         ``f_ik(D)``, expanded polynomials in D: variable ``i``, disturbance ``k``.
     F : sympy.Expr
         The common denominator, the determinant of ``M(D)`` expanded in D (the stability
@@ -136,9 +136,9 @@ class CramerSolution:
     def numerator_matrix(self, variable) -> sp.Matrix:
         """``M(D)`` with the variable's column replaced by ``B u``: the numerator of eq. (3)/(33)."""
         i = _index_of(variable, self.system.variables, "variable")
-        replaced = self.system.matrix.copy()
+        replaced = sp.Matrix(self.system.matrix)
         replaced[:, i] = self.system.right_hand_side()
-        return replaced
+        return sp.ImmutableMatrix(replaced)
 
 
 def _index_of(item, items: Sequence, what: str) -> int:
@@ -203,7 +203,8 @@ def _split_linear(expressions: list, variables: list, disturbances: list) -> Ope
                              f"{', '.join(map(str, unknowns))}; got {expression}")
     matrix = sp.Matrix(expressions).jacobian(variables).applyfunc(sp.expand)
     forcing = (-sp.Matrix(expressions).jacobian(disturbances)).applyfunc(sp.expand)
-    return OperationalSystem(matrix, forcing, tuple(variables), tuple(disturbances))
+    return OperationalSystem(sp.ImmutableMatrix(matrix), sp.ImmutableMatrix(forcing), tuple(variables),
+                             tuple(disturbances))
 
 
 def cramer(system: OperationalSystem) -> CramerSolution:
@@ -238,10 +239,10 @@ def cramer(system: OperationalSystem) -> CramerSolution:
     numerators = sp.zeros(matrix.rows, system.forcing.cols)
     for i in range(matrix.rows):
         for k in range(system.forcing.cols):
-            replaced = matrix.copy()
+            replaced = sp.Matrix(matrix)
             replaced[:, i] = system.forcing[:, k]
             numerators[i, k] = sp.expand(replaced.det(method="berkowitz"))
-    return CramerSolution(system, numerators, F)
+    return CramerSolution(system, sp.ImmutableMatrix(numerators), F)
 
 
 def coefficients(expression, symbol: sp.Symbol = D) -> list:
@@ -331,8 +332,8 @@ def sideslip_turn_equations() -> OperationalSystem:
     s = _lateral_symbols()
     beta, r = sp.symbols("beta r")
     U0_N_v, N_r = sp.Symbol("U_0 N_v", real=True), s["N_r"]
-    matrix = sp.Matrix([[D, 1], [-U0_N_v, D - N_r]])
-    return OperationalSystem(matrix, sp.eye(2), (beta, r), (s["Y0"], s["N0"]))
+    matrix = sp.ImmutableMatrix([[D, 1], [-U0_N_v, D - N_r]])
+    return OperationalSystem(matrix, sp.ImmutableMatrix(sp.eye(2)), (beta, r), (s["Y0"], s["N0"]))
 
 
 # --------------------------------------------------------------------------------------------

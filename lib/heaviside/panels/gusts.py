@@ -137,16 +137,16 @@ def turn_panel(phi_max_deg: float = 30.0, T: float = 2 * math.pi, U0: float = 88
     airplane = load_airplane()
     fig, (spec_ax, control_ax) = widgets.live_figure(1, 2, figsize=(9.0, 3.3))
     fraction = np.linspace(0.0, 1.0, t_points)
-    names = {"phi": r"$\varphi$ (rad)", "p": r"$p$ (rad/s)", "r": r"$r=\frac{g}{U_0}\sin\varphi$ (rad/s)"}
+    names = {"phi": r"$\varphi$ (rad)", "p": r"$p$ (rad/s)", "r": r"$r = g\sin\varphi/U_0$ (rad/s)"}
     spec = {key: spec_ax.plot([], [], color=COLORS[key], label=label)[0] for key, label in names.items()}
-    spec["r_small"] = spec_ax.plot([], [], color=COLORS["r"], ls=":", label=r"$r=\frac{g}{U_0}\varphi$")[0]
+    spec["r_small"] = spec_ax.plot([], [], color=COLORS["r"], ls=":", label=r"$r = g\varphi/U_0$")[0]
     control = {"L": control_ax.plot([], [], color=COLORS["p"], label="$L_c$ (roll)")[0],
                "N": control_ax.plot([], [], color=COLORS["r"], label="$N_c$ (yaw)")[0]}
     label_time(spec_ax, "specified motion")
     spec_ax.set_title("turn specification, fig. 5: (27), (28)", fontsize=9)
     label_time(control_ax, "control acceleration (rad/s²)")
     control_ax.set_title("what the controls must supply", fontsize=9)
-    spec_ax.legend(fontsize=7, loc="upper right")
+    spec_ax.legend(fontsize=7, loc="lower left")
     control_ax.legend(fontsize=8, loc="upper right")
 
     def update(values):

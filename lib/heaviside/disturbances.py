@@ -245,6 +245,12 @@ class Disturbance:
 # ----------------------------------------------------------------------------------------
 
 
+def _rise(final: float, n: float, why: str, name: str) -> Disturbance:
+    """``final (1 - e^{-nt})`` as the two terms ``final - final e^{-nt}``, n > 0 (forms (25), (29))."""
+    n = _positive(n, "n", why)
+    return Disturbance([Term("exp", final, 0.0), Term("exp", -final, -n)], name=name)
+
+
 def transient_gust(v1: float, n: float) -> Disturbance:
     """Gust form (A), dying away from an initial value: ``v0 = v1 e^{-nt}``, eq. (24), fig. 4(A).
 
@@ -280,9 +286,7 @@ def persistent_gust(v1: float, n: float) -> Disturbance:
     ValueError
         If `n` <= 0 or a value is not a finite number.
     """
-    v1 = _finite(v1, "v1")
-    n = _positive(n, "n", "the gust must settle: v0 = v1 (1 - e^{-nt})")
-    return Disturbance([Term("exp", v1, 0.0), Term("exp", -v1, -n)], name="gust (B)")
+    return _rise(_finite(v1, "v1"), n, "the gust must settle: v0 = v1 (1 - e^{-nt})", "gust (B)")
 
 
 def peaked_gust(K: float, n: float, m: float) -> Disturbance:
@@ -326,9 +330,8 @@ def control_lag(delta0: float, n: float) -> Disturbance:
     ValueError
         If `n` <= 0 or a value is not a finite number.
     """
-    delta0 = _finite(delta0, "delta0")
-    n = _positive(n, "n", "the control must reach delta0: delta = delta0 (1 - e^{-nt})")
-    return Disturbance([Term("exp", delta0, 0.0), Term("exp", -delta0, -n)], name="control (29)")
+    return _rise(_finite(delta0, "delta0"), n, "the control must reach delta0: delta = delta0 (1 - e^{-nt})",
+                 "control (29)")
 
 
 def gust_numerator(f1: Sequence[float], f2: Sequence[float], derivs: LateralDerivatives) -> np.ndarray:

@@ -17,6 +17,7 @@ draw_roll_rate_axes, draw_root_plane
 from __future__ import annotations
 
 import numpy as np
+from matplotlib.ticker import MaxNLocator
 
 from heaviside import widgets
 from heaviside.airplane import LateralDerivatives, load_airplane
@@ -46,11 +47,12 @@ def draw_roll_rate_axes(ax, t: np.ndarray) -> dict:
     """The fig. 6 axes: the resultant rate of roll and one line per mode; returns the lines by key."""
     lines = {key: ax.plot(t, np.zeros_like(t), color=COLORS[key], lw=1.3, label=_PART_LABELS[key])[0]
              for key in PARTS}
-    lines["total"] = ax.plot(t, np.zeros_like(t), color=COLORS["total"], lw=2.2, label="rate of roll $p$")[0]
+    lines["total"] = ax.plot(t, np.zeros_like(t), color=COLORS["total"], lw=2.2, label="rate of roll p")[0]
     ax.axhline(0.0, color="0.5", lw=0.7)
     ax.set_xlim(t[0], t[-1])
-    label_time(ax, "$p$ (rad/s)")
+    label_time(ax, "p (rad/s)")
     ax.legend(loc="lower right", fontsize=7, ncol=2)
+    _few_ticks(ax)
     return lines
 
 
@@ -59,10 +61,17 @@ def draw_root_plane(ax):
     ax.axvspan(0.0, 50.0, color=COLORS["oscillation"], alpha=0.08, lw=0)
     ax.axvline(0.0, color="0.4", lw=0.8)
     ax.axhline(0.0, color="0.6", lw=0.6)
-    ax.set_xlabel(r"Re $\lambda$ (1/s)")
-    ax.set_ylabel(r"Im $\lambda$ (1/s)")
-    ax.set_title("roots of $F(D)=0$ (35)", fontsize=9)
+    ax.set_xlabel("Re λ (1/s)")
+    ax.set_ylabel("Im λ (1/s)")
+    ax.set_title("roots of F(D) = 0 (35)", fontsize=9)
+    _few_ticks(ax)
     return ax.scatter(np.zeros(4), np.zeros(4), s=40, zorder=3)
+
+
+def _few_ticks(ax) -> None:
+    """At most five ticks per axis: text is most of a redraw's cost (so the live labels avoid mathtext)."""
+    ax.xaxis.set_major_locator(MaxNLocator(5))
+    ax.yaxis.set_major_locator(MaxNLocator(5))
 
 
 def _condition_options(plane) -> dict[str, float]:

@@ -38,8 +38,8 @@ def draw_maneuver_axes(ax_bank, ax_slip, t: np.ndarray) -> dict:
         "end_bank": ax_bank.axvline(0.0, color="0.5", lw=0.8, ls=":"),
         "end_slip": ax_slip.axvline(0.0, color="0.5", lw=0.8, ls=":"),
     }
-    label_time(ax_bank, r"$\varphi$ (deg)")
-    label_time(ax_slip, r"$\beta$ (deg)")
+    label_time(ax_bank, "φ (deg)")
+    label_time(ax_slip, "β (deg)")
     ax_bank.set_title("specified bank (47)", fontsize=9)
     ax_slip.set_title("sideslip (cf. fig. 7)", fontsize=9)
     for ax in (ax_bank, ax_slip):

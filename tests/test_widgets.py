@@ -121,3 +121,16 @@ def test_check_numbers_accepts_any_order(capsys):
 def test_check_numbers_wants_the_right_count(capsys):
     assert not exercises.check_numbers([1.0], [1.0, 2.0])
     assert capsys.readouterr().out.startswith("Expected a list of 2 numbers")
+
+
+def test_importing_widgets_keeps_the_static_figure_backend():
+    """ipympl switches pyplot to itself on import; notebooks' static figures must stay inline."""
+    import subprocess
+    import sys
+
+    script = ("import matplotlib.pyplot as plt, matplotlib; import heaviside.widgets; "
+              "print(matplotlib.get_backend())")
+    env = {"MPLBACKEND": "module://matplotlib_inline.backend_inline", "PATH": ""}
+    result = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, env=env,
+                            check=True)
+    assert result.stdout.strip() == "module://matplotlib_inline.backend_inline"

@@ -31,10 +31,21 @@ from collections.abc import Callable, Mapping
 from typing import Any
 
 import ipywidgets as w
-from ipympl.backend_nbagg import Canvas, FigureManager
+import matplotlib
+from matplotlib import rcsetup
 from matplotlib.figure import Figure
 
-from heaviside.plots import use_style
+# Importing ipympl switches pyplot's backend to ipympl when matplotlib is already loaded; the
+# notebooks' static figures must stay inline PNGs, so the backend in force is put back.
+_backend_in_force = matplotlib.rcParams._get_backend_or_none()
+from ipympl.backend_nbagg import Canvas, FigureManager  # noqa: E402
+
+if _backend_in_force is None:
+    matplotlib.rcParams["backend"] = rcsetup._auto_backend_sentinel
+else:
+    matplotlib.use(_backend_in_force)
+
+from heaviside.plots import use_style  # noqa: E402
 
 __all__ = ["Panel", "PanelMessage", "dropdown", "int_slider", "live_figure", "slider"]
 

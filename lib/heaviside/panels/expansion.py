@@ -90,6 +90,7 @@ def input_response_panel(n: float = 1.0, amplitude: float = 1.0, form: str = "si
     label_time(ax, "$x$")
     ax.set_xlim(0, t_end)
     ax.legend(loc="upper right", fontsize=8, ncol=2)
+    ax.locator_params(nbins=5)  # fewer tick labels: text is most of a redraw's cost
 
     def update(values):
         form_now, n_now, A = values["form"], values["n"], values["A"]

@@ -83,9 +83,10 @@ def gust_panel(n: float = 1.0, m: float = 4.0, v1: float = 10.0, K: float = 20.0
     gust_ax.set_title("gust forms, fig. 4: (24), (25), (26)", fontsize=9)
     label_time(roll_ax, "$p$ (rad/s)")
     roll_ax.set_title(f"rolling velocity in the gust, $U_0$ = {U0:g} ft/s", fontsize=9)
+    roll_ax.legend(fontsize=8)  # one legend: the line styles name the forms in both axes
     for ax in (gust_ax, roll_ax):
         ax.set_xlim(0, t_end)
-        ax.legend(fontsize=8)
+        ax.locator_params(nbins=5)  # fewer tick labels: text is most of a redraw's cost
 
     def update(values):
         gusts = gust_forms(values["v1"], values["K"], values["n"], values["m"])
@@ -148,6 +149,8 @@ def turn_panel(phi_max_deg: float = 30.0, T: float = 2 * math.pi, U0: float = 88
     control_ax.set_title("what the controls must supply", fontsize=9)
     spec_ax.legend(fontsize=7, loc="lower left")
     control_ax.legend(fontsize=8, loc="upper right")
+    for ax in (spec_ax, control_ax):
+        ax.locator_params(nbins=5)  # fewer tick labels: text is most of a redraw's cost
 
     def update(values):
         derivs = airplane.derivatives(values["U0"])

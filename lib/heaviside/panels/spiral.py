@@ -129,6 +129,8 @@ def spiral_panel(t: float = 0.6, a: float | None = None, b: float | None = None,
     marks = np.arange(0.0, t_end + 1e-9, 0.2)
     fig, axes = widgets.live_figure(1, 3, figsize=(9.6, 3.3))
     artists = construction_artists(axes)
+    for ax in axes:
+        ax.locator_params(nbins=4)  # fewer tick labels: text is most of a redraw's cost
     moving = [ax.plot([], [], "s", ms=8, color=COLORS["forced"], zorder=5)[0] for ax in axes]
     (radius,) = axes[1].plot([], [], color=COLORS["forced"], lw=1.0)
     drawn = {}

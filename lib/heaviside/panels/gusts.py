@@ -43,7 +43,7 @@ def _fit(ax, curves, floor: float = 1e-6) -> None:
     ax.set_ylim(low - pad, high + pad)
 
 
-def gust_panel(n: float = 1.0, m: float = 4.0, v1: float = 10.0, K: float = 20.0, U0: float = 88.5,
+def gust_panel(n: float = 1.0, m: float = 4.0, v1: float = 10.0, K: float = 20.0, U0: float | None = None,
                t_end: float = 8.0):
     """Fig. 4's gust forms and the airplane's rolling velocity in each, eqs. (23)-(26), (30)-(35).
 
@@ -61,8 +61,8 @@ def gust_panel(n: float = 1.0, m: float = 4.0, v1: float = 10.0, K: float = 20.0
         Gust velocity of (A) and (B), ft/s, in [-30, 30].
     K : float
         Scale of (C), ft/s, in [-60, 60].
-    U0 : float
-        A tabulated speed (ft/s); 88.5 is Example I's.
+    U0 : float, optional
+        A tabulated speed (ft/s); default Example I's.
     t_end : float
         Length of the time axis, s.
 
@@ -70,8 +70,9 @@ def gust_panel(n: float = 1.0, m: float = 4.0, v1: float = 10.0, K: float = 20.0
     -------
     heaviside.widgets.Panel
     """
-    derivs = load_airplane().derivatives(U0)
-    F = stability_quartic(derivs)
+    airplane = load_airplane()
+    derivs = airplane.derivatives(airplane.example_i["U0"] if U0 is None else U0)
+    F = stability_quartic(derivs, airplane.g)
     numerator = disturbances.gust_numerator(*roll_rate_numerators(derivs), derivs)
     t = np.linspace(0.0, t_end, 300)
     fig, (gust_ax, roll_ax) = widgets.live_figure(1, 2, figsize=(9.0, 3.3))
@@ -82,7 +83,7 @@ def gust_panel(n: float = 1.0, m: float = 4.0, v1: float = 10.0, K: float = 20.0
     label_time(gust_ax, "$v_0$ (ft/s)")
     gust_ax.set_title("gust forms, fig. 4: (24), (25), (26)", fontsize=9)
     label_time(roll_ax, "$p$ (rad/s)")
-    roll_ax.set_title(f"rolling velocity in the gust, $U_0$ = {U0:g} ft/s", fontsize=9)
+    roll_ax.set_title(f"rolling velocity in the gust, $U_0$ = {derivs.U0:g} ft/s", fontsize=9)
     roll_ax.legend(fontsize=8)  # one legend: the line styles name the forms in both axes
     for ax in (gust_ax, roll_ax):
         ax.set_xlim(0, t_end)
@@ -113,7 +114,8 @@ def gust_panel(n: float = 1.0, m: float = 4.0, v1: float = 10.0, K: float = 20.0
     return widgets.Panel("Gust forms (fig. 4) and the rolling they cause", controls, fig, update)
 
 
-def turn_panel(phi_max_deg: float = 30.0, T: float = 2 * math.pi, U0: float = 88.5, t_points: int = 240):
+def turn_panel(phi_max_deg: float | None = None, T: float | None = None, U0: float | None = None,
+               t_points: int = 240):
     """Fig. 5's turn specification and the control accelerations it needs, eqs. (27)-(28).
 
     ``phi = phi_max (5/8 - 1/2 cos nt - 1/8 cos 2nt)``, n = 2 pi/T; p = dphi/dt;
@@ -122,12 +124,12 @@ def turn_panel(phi_max_deg: float = 30.0, T: float = 2 * math.pi, U0: float = 88
 
     Parameters
     ----------
-    phi_max_deg : float
-        Maximum bank, deg, in [5, 80].
-    T : float
-        Turn time, s, in [2, 20].
-    U0 : float
-        Starting speed, one of the tabulated speeds (ft/s).
+    phi_max_deg : float, optional
+        Maximum bank, deg, in [5, 80]; default Example II's (47), 30 deg.
+    T : float, optional
+        Turn time, s, in [2, 20]; default Example II's, 2 pi s.
+    U0 : float, optional
+        Starting speed, one of the tabulated speeds (ft/s); default Example I's.
     t_points : int
         Samples along the turn.
 
@@ -136,6 +138,9 @@ def turn_panel(phi_max_deg: float = 30.0, T: float = 2 * math.pi, U0: float = 88
     heaviside.widgets.Panel
     """
     airplane = load_airplane()
+    spec = airplane.example_ii.bank
+    phi_max_deg = spec.maximum_bank_deg if phi_max_deg is None else phi_max_deg
+    T = spec.duration if T is None else T
     fig, (spec_ax, control_ax) = widgets.live_figure(1, 2, figsize=(9.0, 3.3))
     fraction = np.linspace(0.0, 1.0, t_points)
     names = {"phi": r"$\varphi$ (rad)", "p": r"$p$ (rad/s)", "r": r"$r = g\sin\varphi/U_0$ (rad/s)"}
@@ -176,6 +181,7 @@ def turn_panel(phi_max_deg: float = 30.0, T: float = 2 * math.pi, U0: float = 88
     controls = {
         "phi_max": widgets.slider(r"$\varphi_{max}$", phi_max_deg, 5.0, 80.0, 1.0, unit="deg"),
         "T": widgets.slider("$T$", T, 2.0, 20.0, 0.1, unit="s"),
-        "U0": widgets.dropdown("$U_0$ (ft/s)", {f"{s:g}": s for s in airplane.tabulated_speeds}, U0),
+        "U0": widgets.dropdown("$U_0$ (ft/s)", {f"{s:g}": s for s in airplane.tabulated_speeds},
+                               airplane.example_i["U0"] if U0 is None else U0),
     }
     return widgets.Panel("Turn specification (fig. 5) and the controls it needs", controls, fig, update)

@@ -1,10 +1,10 @@
 """JupyterLab and headless Chromium for the browser tests: start, drive, stop.
 
-The server runs on 127.0.0.1 at a free port with no token, rooted at the checkout, with its
-settings, workspaces and runtime files in a temporary directory. The user settings written
-there keep the page quiet and the checkout untouched: no news toast, no update check, no
-autosave (a test never writes a notebook back), every cell in the DOM (no windowing), and
-kernels shut down with their notebooks.
+The server runs on 127.0.0.1 at a free port with no token, rooted at the checkout, with
+its settings, workspaces, checkpoints and runtime files in a temporary directory. The user
+settings written there keep the page quiet and the checkout untouched: no news toast, no
+update check, no autosave (a test never writes a notebook back), every cell in the DOM (no
+windowing). Each notebook's kernel is shut down when its page closes.
 
 Public API
 ----------
@@ -14,7 +14,7 @@ launch_chromium
     Context manager: Debian's Chromium, headless, with a fresh user-data dir.
 NotebookPage
     One notebook open in the browser: run all, wait for the kernel, inspect outputs and panels,
-    move a panel's slider (:class:`SliderMove` records the panel before and after).
+    move a panel's first control (:class:`ControlMove` records the panel before and after).
 """
 
 from __future__ import annotations
@@ -28,7 +28,6 @@ import subprocess
 import sys
 import tempfile
 import time
-import urllib.error
 import urllib.request
 from dataclasses import dataclass
 from pathlib import Path
@@ -104,6 +103,8 @@ class LabServer:
                    "--ServerApp.port_retries=0", "--IdentityProvider.token=", "--ServerApp.password=",
                    "--ServerApp.open_browser=False", f"--ServerApp.root_dir={self.root}",
                    "--ServerApp.terminals_enabled=False", "--LabApp.news_url=None",
+                   "--ServerApp.disable_check_xsrf=True",  # lets shut_down_sessions DELETE sessions
+                   f"--FileCheckpoints.checkpoint_dir={home / 'checkpoints'}",  # none in the checkout
                    f"--LabApp.user_settings_dir={home / 'settings'}",
                    f"--LabApp.workspaces_dir={home / 'workspaces'}"]
         self._process = subprocess.Popen(command, cwd=self.root, env=env, stdout=self._log,
@@ -139,8 +140,7 @@ class LabServer:
     def shut_down_sessions(self) -> None:
         """Shut down every notebook session (and its kernel) the browser started."""
         for session in self.api("GET", "/api/sessions"):
-            with contextlib.suppress(urllib.error.HTTPError):
-                self.api("DELETE", f"/api/sessions/{session['id']}")
+            self.api("DELETE", f"/api/sessions/{session['id']}")
 
     def __exit__(self, *exc_info) -> None:
         try:
@@ -201,26 +201,20 @@ class OutputReport:
 
 @dataclass
 class PanelState:
-    """What a panel shows: its canvas as PNG bytes, its readout text, its first slider's value."""
+    """What a panel shows: its canvas as PNG bytes, its readout text, its first control's value."""
 
     image: bytes
     readout: str
-    slider_value: str
+    control_value: str
 
 
 @dataclass
-class SliderMove:
-    """A panel before and after a keyboard move of its first slider."""
+class ControlMove:
+    """A panel before and after its first control was moved (``action`` says how)."""
 
-    key: str
-    presses: int
+    action: str
     before: PanelState
     after: PanelState
-
-    @staticmethod
-    def snapshot(canvas, readout, handle) -> PanelState:
-        return PanelState(image=canvas.screenshot(), readout=readout.inner_text(),
-                          slider_value=handle.get_attribute("aria-valuenow"))
 
 
 class NotebookPage:
@@ -338,13 +332,22 @@ class NotebookPage:
                         panels: nb.querySelectorAll('.heaviside-panel').length};
             }""", list(WIDGET_FAILURE_TEXTS))
         blank = [i for i, canvas in enumerate(self.canvases().all())
-                 if i not in facts["collapsed"] and is_blank(canvas.screenshot())]
+                 if i not in facts["collapsed"] and not self.wait_until_drawn(canvas)]
         return OutputReport(unexecuted_cells=facts["unexecuted"], error_outputs=facts["errors"],
                             widget_failures=facts["failures"], widget_views=facts["widgetViews"],
                             empty_widget_views=facts["emptyViews"], images=facts["images"],
                             broken_images=facts["broken"], canvases=facts["canvases"],
                             collapsed_canvases=facts["collapsed"], blank_canvases=blank,
                             panels=facts["panels"])
+
+    def wait_until_drawn(self, canvas, timeout_ms: int = REDRAW_TIMEOUT_MS) -> bool:
+        """Wait until a live canvas shows something (its image arrives after the widget); False if never."""
+        deadline = time.monotonic() + timeout_ms / 1000
+        while is_blank(canvas.screenshot()):
+            if time.monotonic() > deadline:
+                return False
+            self.page.wait_for_timeout(300)
+        return True
 
     def save_output_screenshots(self, folder: Path) -> list[Path]:
         """Screenshot every output showing a figure or a widget, as ``output_NN.png`` in ``folder``."""
@@ -373,40 +376,65 @@ class NotebookPage:
         """Every :class:`heaviside.widgets.Panel` rendered in the outputs."""
         return self.panel.locator(".heaviside-panel")
 
-    def move_first_slider(self, panel_index: int, presses: int = 2) -> SliderMove:
-        """Move panel ``panel_index``'s first slider with the keyboard and wait for the redraw.
+    def move_first_control(self, panel_index: int, presses: int = 2) -> ControlMove:
+        """Move panel ``panel_index``'s first control as a student would, and wait for the redraw.
 
-        Focuses the slider's handle and presses PageUp (or PageDown when the handle sits in
-        the upper half of its range) ``presses`` times, then waits until the readout text
-        and the canvas image have changed and the canvas has stopped changing.
+        A slider: focus its handle and press PageUp (PageDown when the handle sits in the upper
+        half of its range) ``presses`` times. A dropdown: choose the next option. Then wait
+        until the readout text and the canvas image have changed and the canvas has settled.
         """
         panel = self.panels().nth(panel_index)
         panel.scroll_into_view_if_needed()
         canvas = panel.locator(".jupyter-matplotlib-canvas-div").first
         readout = panel.locator(".heaviside-readout").first
-        handle = panel.locator(".noUi-handle").first
+        control = panel.locator(":scope > .widget-hbox").first.locator(":scope > *").first
+        handle, select = control.locator(".noUi-handle"), control.locator("select")
+        if handle.count():
+            def value() -> str:
+                return handle.get_attribute("aria-valuenow")
+        elif select.count():
+            def value() -> str:
+                return select.input_value()
+        else:
+            raise AssertionError(f"{self.notebook.name}: panel {panel_index}'s first control is neither "
+                                 f"a slider nor a dropdown: {control.inner_text()!r}")
         box = canvas.bounding_box()
         if box is None or box["width"] < 5 or box["height"] < 5:
             raise AssertionError(f"{self.notebook.name}: panel {panel_index}'s figure canvas is not drawn "
                                  f"(bounding box {box}); nothing to compare")
-        before = SliderMove.snapshot(canvas, readout, handle)
+        before = self.panel_state(canvas, readout, value)
+        if handle.count():
+            action = self.press_slider_keys(handle, presses)
+        else:
+            options = select.locator("option")
+            index = (select.evaluate("s => s.selectedIndex") + 1) % options.count()
+            select.select_option(index=index)
+            action = f"dropdown option {index}"
+        with contextlib.suppress(Exception):  # a timeout here shows up as "unchanged" in the test
+            readout.filter(has_not_text=before.readout).wait_for(timeout=REDRAW_TIMEOUT_MS)
+        after = self.settled_state(canvas, readout, value, different_from=before.image)
+        return ControlMove(action=action, before=before, after=after)
+
+    def press_slider_keys(self, handle, presses: int) -> str:
+        """Press PageUp/PageDown on a focused noUiSlider handle, towards the farther end."""
         low, high = float(handle.get_attribute("aria-valuemin")), float(handle.get_attribute("aria-valuemax"))
-        key = "PageDown" if float(before.slider_value) > (low + high) / 2 else "PageUp"
+        key = "PageDown" if float(handle.get_attribute("aria-valuenow")) > (low + high) / 2 else "PageUp"
         handle.focus()
         for _ in range(presses):
             self.page.keyboard.press(key)
-        with contextlib.suppress(Exception):  # a timeout here shows up as "unchanged" in the test
-            readout.filter(has_not_text=before.readout).wait_for(timeout=REDRAW_TIMEOUT_MS)
-        after = self.settled_snapshot(canvas, readout, handle, different_from=before.image)
-        return SliderMove(key=key, presses=presses, before=before, after=after)
+        return f"{presses}x {key}"
 
-    def settled_snapshot(self, canvas, readout, handle, different_from: bytes) -> PanelState:
+    @staticmethod
+    def panel_state(canvas, readout, value) -> PanelState:
+        return PanelState(image=canvas.screenshot(), readout=readout.inner_text(), control_value=value())
+
+    def settled_state(self, canvas, readout, value, different_from: bytes) -> PanelState:
         """The panel's state once its canvas has changed from ``different_from`` and settled."""
         deadline = time.monotonic() + REDRAW_TIMEOUT_MS / 1000
-        previous = SliderMove.snapshot(canvas, readout, handle)
+        previous = self.panel_state(canvas, readout, value)
         while time.monotonic() < deadline:
             self.page.wait_for_timeout(300)
-            current = SliderMove.snapshot(canvas, readout, handle)
+            current = self.panel_state(canvas, readout, value)
             if current.image != different_from and current.image == previous.image:
                 return current
             previous = current

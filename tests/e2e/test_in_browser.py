@@ -3,9 +3,9 @@
 For each notebook in ``notebooks/``: "Run All Cells" finishes with every cell run and no
 error or traceback shown, every widget rendered, every figure drawn. For each interactive
 panel (:class:`heaviside.widgets.Panel`) found in the committed notebooks: moving its first
-slider with the keyboard redraws its figure and changes its readout. Screenshots of every
-figure/widget output and of each panel before and after the move are kept in
-``tests/e2e/artifacts/<notebook>/``.
+control (a slider by keyboard, or a dropdown) redraws its figure and changes its readout.
+Screenshots of every figure/widget output and of each panel before and after the move are
+kept in ``tests/e2e/artifacts/<notebook>/``.
 """
 
 from __future__ import annotations
@@ -94,19 +94,16 @@ def test_every_figure_renders(notebook_runs, notebook):
 
 @pytest.mark.parametrize(("notebook", "panel_index", "title"), PANELS,
                          ids=[f"{nb.stem}-{index}-{slug(title)}" for nb, index, title in PANELS])
-def test_moving_the_first_slider_redraws_figure_and_readout(notebook_runs, notebook, panel_index, title):
+def test_moving_the_first_control_redraws_figure_and_readout(notebook_runs, notebook, panel_index, title):
     run = notebook_runs.get(notebook)
     assert panel_index < run.report.panels, f"{notebook.name}: panel {title!r} did not render"
-    move = run.page.move_first_slider(panel_index)
+    move = run.page.move_first_control(panel_index)
     stem = run.artifacts / f"panel_{panel_index}"
     Path(f"{stem}_before.png").write_bytes(move.before.image)
     Path(f"{stem}_after.png").write_bytes(move.after.image)
-    assert move.after.slider_value != move.before.slider_value, (
-        f"{title!r}: {move.presses}x {move.key} did not move the first slider "
-        f"(value {move.before.slider_value})")
+    change = f"{move.action}: {move.before.control_value} -> {move.after.control_value}"
+    assert move.after.control_value != move.before.control_value, f"{title!r}: {change}, control unmoved"
     assert move.after.readout != move.before.readout, (
-        f"{title!r}: slider {move.before.slider_value} -> {move.after.slider_value}, "
-        f"readout unchanged: {move.before.readout!r}")
+        f"{title!r}: {change}, readout unchanged: {move.before.readout!r}")
     assert move.after.image != move.before.image, (
-        f"{title!r}: slider {move.before.slider_value} -> {move.after.slider_value}, "
-        f"figure unchanged (see {stem}_before.png / _after.png)")
+        f"{title!r}: {change}, figure unchanged (see {stem}_before.png / _after.png)")

@@ -27,8 +27,22 @@ operators
 examples, modes, stepwise
     The worked examples I and II assembled from the data, with the audit of Example I (eqs.
     (30)-(57), figs. 6-7); naming the modes of a set of roots; the step-by-step integration.
-plots, widgets
-    Figure style and the interactive-panel machinery shared by the notebooks.
+disturbances
+    Gusts, the pilot's control lag and bank manoeuvres as sums of exponential and sinusoidal
+    terms (eqs. (23)-(29), (47)-(48)).
+spiral
+    The logarithmic formula and the spiral construction of a complex term (eqs. (13)-(22)).
+stepwise
+    Step-by-step integration of the equations of motion with accelerations held constant over
+    each step (fig. 6).
+modes
+    Naming the modes of the roots of F(D) = 0: time to half or double, period, damping ratio.
+examples
+    The report's Example I (eqs. (30)-(46)) and Example II (eqs. (47)-(57)) assembled from the
+    data, with the audit of Example I's printed numbers.
+plots, widgets, panels, tables, exercises
+    Figure style, the interactive-panel machinery, the lessons' panels, tables and the
+    exercises' self-checks, for the notebooks.
 """
 
 from heaviside.airplane import (

@@ -43,6 +43,7 @@ from heaviside.expansion import Response, step
 from heaviside.modes import lateral_modes
 from heaviside.operators import roll_rate_numerators, sideslip_turn_operators, stability_quartic
 from heaviside.roots import roots
+from heaviside.spiral import polar
 from heaviside.tables import Table
 
 __all__ = [
@@ -315,7 +316,7 @@ def _verdict(printed: float, exact: float, decimals: int, scale: float | None) -
 
 def _angle(z: complex) -> float:
     """Polar angle in [0, 2 pi), as the report writes them ((44), (45))."""
-    return math.atan2(z.imag, z.real) % (2 * math.pi)
+    return polar(z)[1]
 
 
 def _log_quotient(numerator: complex, denominator: complex) -> tuple[float, float]:

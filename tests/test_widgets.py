@@ -134,3 +134,54 @@ def test_importing_widgets_keeps_the_static_figure_backend():
     result = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, env=env,
                             check=True)
     assert result.stdout.strip() == "module://matplotlib_inline.backend_inline"
+
+
+def blitting_panel():
+    """A panel whose update changes only one animated line, unless asked to move the limits."""
+    fig, ax = widgets.live_figure()
+    t = np.linspace(0.0, 5.0, 50)
+    (line,) = ax.plot(t, np.exp(-t))
+    ax.set_ylim(0.0, 1.0)
+
+    def update(values):
+        line.set_ydata(np.exp(-values["a"] * t))
+        if values["a"] > 2.5:
+            ax.set_ylim(0.0, 2.0)  # something non-animated changes: a full redraw is needed
+        return f"a = {values['a']:.2f}"
+
+    slider = widgets.slider("$a$", 1.0, 0.0, 3.0, 0.1)
+    return widgets.Panel("blit", {"a": slider}, fig, update, animated=[line]), line
+
+
+def test_blitted_frame_matches_a_full_redraw():
+    panel, _ = blitting_panel()
+    panel.figure.canvas.draw()
+    panel.set(a=2.0)
+    assert not panel.figure.stale  # blitted: nothing left to draw
+    blitted = np.array(panel.figure.canvas.buffer_rgba())
+    panel.figure.canvas.draw()
+    np.testing.assert_array_equal(np.array(panel.figure.canvas.buffer_rgba()), blitted)
+
+
+def test_blitting_changes_the_pixels():
+    panel, _ = blitting_panel()
+    panel.figure.canvas.draw()
+    before = np.array(panel.figure.canvas.buffer_rgba())
+    panel.set(a=2.0)
+    assert np.any(np.array(panel.figure.canvas.buffer_rgba()) != before)
+
+
+def test_a_change_beyond_the_animated_artists_asks_for_a_full_redraw():
+    panel, _ = blitting_panel()
+    panel.figure.canvas.draw()
+    panel.set(a=2.8)
+    assert panel.figure.stale
+    assert panel.figure.axes[0].get_ylim() == (0.0, 2.0)
+
+
+def test_saved_image_of_a_blitting_panel_shows_the_animated_artists():
+    panel, line = blitting_panel()
+    with_line = base64.b64decode(panel._repr_mimebundle_()["image/png"])
+    line.set_visible(False)
+    without_line = base64.b64decode(panel._repr_mimebundle_()["image/png"])
+    assert with_line != without_line

@@ -27,12 +27,13 @@ import base64
 import html
 import io
 import traceback
-from collections.abc import Callable, Mapping
+from collections.abc import Callable, Mapping, Sequence
 from typing import Any
 
 import ipywidgets as w
 import matplotlib
 from matplotlib import rcsetup
+from matplotlib.artist import Artist
 from matplotlib.figure import Figure
 
 # Importing ipympl switches pyplot's backend to ipympl when matplotlib is already loaded; the
@@ -126,15 +127,23 @@ class Panel:
         message replaces the readout and the figure keeps its last good state. Any other
         exception is shown with its traceback in the panel's error area (a bug, visible).
 
+    animated : sequence of matplotlib artists, optional
+        The artists the callback changes (lines, markers, polygons, texts in the figure). When
+        given, a move that leaves everything else as it was (axis limits included) is *blitted*:
+        the cached background is restored and only these artists are drawn again, several
+        times cheaper than a full redraw, whose cost is mostly tick labels and legends. A move
+        that changes anything else (the figure is then stale) gets a full redraw.
+
     Notes
     -----
     The callback runs once at construction, so the figure shows the starting values.
     :meth:`set` changes controls from code and runs the callback synchronously; tests and
-    ``benchmarks/bench_widgets.py`` use it.
+    ``benchmarks/bench_widgets.py`` use it. After a move the figure is either blitted already
+    or marked stale for a full redraw (``draw_idle``, which ipympl coalesces while dragging).
     """
 
     def __init__(self, title: str, controls: Mapping[str, w.ValueWidget], figure: Figure,
-                 update: Callable[[dict[str, Any]], str]):
+                 update: Callable[[dict[str, Any]], str], animated: Sequence[Artist] = ()):
         if not controls:
             raise ValueError(f"Panel {title!r}: needs at least one control")
         self.title = title
@@ -150,6 +159,12 @@ class Panel:
                               self.readout, self.errors])
         self.widget.add_class("heaviside-panel")
         self._batching = False
+        self.animated = tuple(animated)
+        self._background = None
+        for artist in self.animated:
+            artist.set_animated(True)
+        if self.animated:
+            figure.canvas.mpl_connect("draw_event", self._on_full_draw)
         for control in self.controls.values():
             control.observe(self._on_change, names="value")
         self.refresh()
@@ -175,7 +190,28 @@ class Panel:
             raise
         self.message = None
         self.readout.value = text
-        self.figure.canvas.draw_idle()
+        self._render()
+
+    def _render(self) -> None:
+        """Blit the animated artists when nothing else changed; otherwise ask for a full redraw."""
+        canvas = self.figure.canvas
+        if self._background is not None and not self.figure.stale:
+            canvas.restore_region(self._background)
+            self._draw_animated()
+            canvas.blit(self.figure.bbox)
+        else:
+            canvas.draw_idle()
+
+    def _on_full_draw(self, _event) -> None:
+        """After every full draw: keep the background, then draw the animated artists on it."""
+        if self.figure.canvas.is_saving():  # savefig draws everything itself
+            return
+        self._background = self.figure.canvas.copy_from_bbox(self.figure.bbox)
+        self._draw_animated()
+
+    def _draw_animated(self) -> None:
+        for artist in self.animated:
+            self.figure.draw_artist(artist)
 
     def set(self, **values: Any) -> None:
         """Set controls by name (one callback run for all of them), e.g. ``panel.set(L_p=-2.0)``."""

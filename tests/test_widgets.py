@@ -185,3 +185,32 @@ def test_saved_image_of_a_blitting_panel_shows_the_animated_artists():
     line.set_visible(False)
     without_line = base64.b64decode(panel._repr_mimebundle_()["image/png"])
     assert with_line != without_line
+
+
+def test_fit_limits_keeps_limits_that_still_fit():
+    _, ax = widgets.live_figure()
+    ax.set_ylim(-5.0, 5.0)
+    assert widgets.fit_limits(ax, y=[0.0, 1.0])
+    first = ax.get_ylim()
+    assert first == pytest.approx((-0.08, 1.08))
+    assert not widgets.fit_limits(ax, y=[0.1, 0.9])
+    assert ax.get_ylim() == first
+
+
+def test_fit_limits_follows_data_that_leave_or_shrink():
+    _, ax = widgets.live_figure()
+    ax.set_xlim(0.0, 1.0)
+    assert not widgets.fit_limits(ax, x=[0.0, 1.0], y=[0.0, 1.0])  # default (0, 1) limits fit
+    assert widgets.fit_limits(ax, y=[0.0, 2.0])
+    assert ax.get_ylim()[1] > 2.0
+    assert widgets.fit_limits(ax, y=[0.0, 0.1])  # fills less than 40 %: zoom in
+    assert ax.get_ylim()[1] < 0.2
+    assert ax.get_xlim() == (0.0, 1.0)
+
+
+def test_fit_limits_ignores_non_finite_values_and_flat_data():
+    _, ax = widgets.live_figure()
+    assert widgets.fit_limits(ax, y=[np.nan, 2.0, np.inf])
+    low, high = ax.get_ylim()
+    assert low < 2.0 < high and np.isfinite(low) and np.isfinite(high)
+    assert not widgets.fit_limits(ax, y=[np.nan])

@@ -13,6 +13,8 @@ Public API
 ----------
 live_figure
     A Figure on an ipympl canvas, in the suite's style.
+fit_limits
+    Axis limits that follow the data only when needed, so most moves can be blitted.
 slider, int_slider, dropdown
     Controls with LaTeX labels and units, updating while dragged.
 Panel
@@ -32,6 +34,7 @@ from typing import Any
 
 import ipywidgets as w
 import matplotlib
+import numpy as np
 from matplotlib import rcsetup
 from matplotlib.artist import Artist
 from matplotlib.figure import Figure
@@ -48,7 +51,7 @@ else:
 
 from heaviside.plots import use_style  # noqa: E402
 
-__all__ = ["Panel", "PanelMessage", "dropdown", "int_slider", "live_figure", "slider"]
+__all__ = ["Panel", "PanelMessage", "dropdown", "fit_limits", "int_slider", "live_figure", "slider"]
 
 
 class PanelMessage(ValueError):
@@ -107,6 +110,47 @@ def dropdown(label: str, options: Mapping[str, Any] | list, value: Any = None) -
                                              else options[0])
     return w.Dropdown(options=options, value=chosen, description=label,
                       style={"description_width": "initial"})
+
+
+def fit_limits(ax, x=None, y=None, pad: float = 0.08, fill: float = 0.4) -> bool:
+    """Fit an axes' limits to data, but only when the data have outgrown or shrunk inside them.
+
+    Limits that follow the data on every slider move force a full redraw each time (tick
+    labels change); these change only when the data leave the current limits or fill less than
+    ``fill`` of them, so most moves keep the limits and a :class:`Panel` can blit them.
+
+    Parameters
+    ----------
+    ax : matplotlib Axes
+    x, y : array_like, optional
+        The data along each axis (non-finite values are ignored); None leaves that axis alone.
+    pad : float
+        Margin added on each side when the limits are reset, as a fraction of the data's span.
+    fill : float
+        Reset when the data span less than this fraction of the limits.
+
+    Returns
+    -------
+    bool
+        True when any limit changed.
+    """
+    changed = False
+    for values, get, put in ((x, ax.get_xlim, ax.set_xlim), (y, ax.get_ylim, ax.set_ylim)):
+        if values is None:
+            continue
+        finite = np.asarray(values, dtype=float)
+        finite = finite[np.isfinite(finite)]
+        if finite.size == 0:
+            continue
+        low, high = float(finite.min()), float(finite.max())
+        span = max(high - low, 1e-9 * max(1.0, abs(high)))
+        current_low, current_high = get()
+        inside = current_low <= low and high <= current_high
+        if inside and span >= fill * (current_high - current_low):
+            continue
+        put(low - pad * span, high + pad * span)
+        changed = True
+    return changed
 
 
 class Panel:

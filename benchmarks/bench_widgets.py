@@ -10,10 +10,13 @@ are printed against the target: median <= 30 ms, p95 <= 60 ms.
 
 The canvas is put in the state it has in a live notebook once the browser has connected
 (``syncing_data_url = False``): the PNG copy ipympl keeps for a notebook without a
-frontend is not paid per move in the browser, so it is not timed here.
+frontend is not paid per move in the browser, so it is not timed here. Each move's
+wall-clock time and this process's CPU time are both recorded: on a machine shared with
+other work the wall-clock figures grow, the CPU figures hardly move; a "floor" row (the draw
+of a one-axes figure, no callback) shows what any redraw costs here.
 
 Run:   .venv/bin/python benchmarks/bench_widgets.py            (about a minute)
-       .venv/bin/python benchmarks/bench_widgets.py --profile  (cProfile of each panel missing the target)
+       .venv/bin/python benchmarks/bench_widgets.py --profile  (cProfile of each panel missing the CPU target)
        .venv/bin/python benchmarks/bench_widgets.py --only spiral_panel
 
 Not a test: nothing here asserts a time.
@@ -69,24 +72,26 @@ def sweep_values(control, moves: int = MOVES) -> list:
 
 @dataclass
 class Timing:
-    """One panel's sweep: move times in ms, and how many moves showed a message (singular setting)."""
+    """One panel's sweep: per-move wall-clock and CPU times (ms), and how many moves showed a message.
+
+    The wall-clock time is what the student waits for; the CPU time of this process is what
+    the move costs, nearly unchanged when other processes share the CPUs.
+    """
 
     name: str
     control: str
-    times_ms: np.ndarray
+    wall_ms: np.ndarray
+    cpu_ms: np.ndarray
     messages: int
 
-    @property
-    def median(self) -> float:
-        return float(np.median(self.times_ms))
+    @staticmethod
+    def median_p95(times_ms: np.ndarray) -> tuple[float, float]:
+        return float(np.median(times_ms)), float(np.percentile(times_ms, 95))
 
-    @property
-    def p95(self) -> float:
-        return float(np.percentile(self.times_ms, 95))
-
-    @property
-    def meets_target(self) -> bool:
-        return self.median <= TARGET_MEDIAN_MS and self.p95 <= TARGET_P95_MS
+    @staticmethod
+    def meets_target(times_ms: np.ndarray) -> bool:
+        median, p95 = Timing.median_p95(times_ms)
+        return median <= TARGET_MEDIAN_MS and p95 <= TARGET_P95_MS
 
 
 def move(panel: widgets.Panel, name: str, value) -> None:
@@ -103,13 +108,15 @@ def time_panel(name: str, build: Callable[[], widgets.Panel]) -> Timing:
     values = sweep_values(control)
     for value in values[:WARM_UP_MOVES]:
         move(panel, control_name, value)
-    times, messages = [], 0
+    wall, cpu, messages = [], [], 0
     for value in values:
-        start = time.perf_counter()
+        wall_start, cpu_start = time.perf_counter(), time.process_time()
         move(panel, control_name, value)
-        times.append((time.perf_counter() - start) * 1000.0)
+        cpu.append((time.process_time() - cpu_start) * 1000.0)
+        wall.append((time.perf_counter() - wall_start) * 1000.0)
         messages += panel.message is not None
-    return Timing(name=name, control=control_name, times_ms=np.array(times), messages=messages)
+    return Timing(name=name, control=control_name, wall_ms=np.array(wall), cpu_ms=np.array(cpu),
+                  messages=messages)
 
 
 def profile_panel(name: str, build: Callable[[], widgets.Panel], lines: int = 18) -> str:
@@ -138,22 +145,26 @@ def floor_timing(moves: int = MOVES) -> Timing:
     fig.canvas.draw()
     fig.set_layout_engine("none")
     fig.canvas.syncing_data_url = False
-    times = []
+    wall, cpu = [], []
     for _ in range(moves):
-        start = time.perf_counter()
+        wall_start, cpu_start = time.perf_counter(), time.process_time()
         fig.canvas.draw()
-        times.append((time.perf_counter() - start) * 1000.0)
+        cpu.append((time.process_time() - cpu_start) * 1000.0)
+        wall.append((time.perf_counter() - wall_start) * 1000.0)
     return Timing(name="(floor: draw of a 1-axes figure, no callback)", control="-",
-                  times_ms=np.array(times), messages=0)
+                  wall_ms=np.array(wall), cpu_ms=np.array(cpu), messages=0)
 
 
 def table(timings: list[Timing]) -> str:
     """The results as a Markdown table (pasted into benchmarks/README.md)."""
-    rows = ["| panel | swept control | moves | messages | median (ms) | p95 (ms) | target met |",
+    rows = ["| panel | swept control | moves | messages | wall median / p95 (ms) | CPU median / p95 (ms) "
+            "| target met (wall, CPU) |",
             "|---|---|---:|---:|---:|---:|---|"]
-    for timing in timings:
-        rows.append(f"| `{timing.name}` | `{timing.control}` | {timing.times_ms.size} | {timing.messages} | "
-                    f"{timing.median:.1f} | {timing.p95:.1f} | {'yes' if timing.meets_target else 'NO'} |")
+    for t in timings:
+        wall, cpu = Timing.median_p95(t.wall_ms), Timing.median_p95(t.cpu_ms)
+        met = ", ".join("yes" if Timing.meets_target(x) else "NO" for x in (t.wall_ms, t.cpu_ms))
+        rows.append(f"| `{t.name}` | `{t.control}` | {t.wall_ms.size} | {t.messages} | "
+                    f"{wall[0]:.1f} / {wall[1]:.1f} | {cpu[0]:.1f} / {cpu[1]:.1f} | {met} |")
     return "\n".join(rows)
 
 
@@ -171,7 +182,7 @@ def main() -> None:
     print(table(timings))
     if args.profile:
         for name, build in builders:
-            if not next(t for t in timings if t.name == name).meets_target:
+            if not Timing.meets_target(next(t for t in timings if t.name == name).cpu_ms):
                 print("\n" + profile_panel(name, build))
 
 

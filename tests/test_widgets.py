@@ -76,6 +76,8 @@ def test_display_bundle_has_a_fixed_text_and_a_png_for_static_readers():
     assert bundle["text/plain"] == "[interactive panel: decay]"
     assert base64.b64decode(bundle["image/png"])[:8] == b"\x89PNG\r\n\x1a\n"
     assert "application/vnd.jupyter.widget-view+json" in bundle
+    # the front end draws this URL first; without its prefix the browser shows a broken image
+    assert panel.figure.canvas._data_url.startswith("data:image/png;base64,")
 
 
 def test_slider_rejects_a_start_outside_its_range():

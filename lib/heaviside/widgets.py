@@ -25,9 +25,7 @@ PanelMessage
 
 from __future__ import annotations
 
-import base64
 import html
-import io
 import traceback
 from collections.abc import Callable, Mapping, Sequence
 from typing import Any
@@ -279,7 +277,9 @@ class Panel:
         data = bundle[0] if isinstance(bundle, tuple) else bundle
         data = dict(data)
         data["text/plain"] = f"[interactive panel: {self.title}]"
-        buffer = io.BytesIO()
-        self.figure.savefig(buffer, format="png")
-        data["image/png"] = base64.b64encode(buffer.getvalue()).decode("ascii")
+        # The canvas's own bundle holds a PNG of the figure, and making it gives the canvas the
+        # data URL its front end draws first: the URL ipympl stores while drawing with no front
+        # end attached lacks the "data:image/png;base64," prefix, and the browser then shows a
+        # broken image and never sizes the canvas.
+        data["image/png"] = self.figure.canvas._repr_mimebundle_()["image/png"]
         return data

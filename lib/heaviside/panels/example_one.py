@@ -162,24 +162,17 @@ def example_one_panel(U0_L_v: float = -1.11, L_p: float = -3.23, L_r: float = 1.
             lines[key].set_ydata(y)
             shown.append(y)
         lines["total"].set_ydata(total)
-        _set_limits(ax, np.concatenate(shown))
+        widgets.fit_limits(ax, y=np.concatenate(shown))
         points, colors, text = _mode_colors(roots)
         markers.set_offsets(points)
         markers.set_facecolors(colors)
-        ax_roots.set_xlim(min(-4.0, points[:, 0].min() - 0.5), max(1.0, points[:, 0].max() + 0.5))
-        limit = max(2.5, np.abs(points[:, 1]).max() + 0.5)
-        ax_roots.set_ylim(-limit, limit)
+        # the root plane always shows -4 <= Re <= 1 and |Im| <= 2.5, so that the axis stays put
+        widgets.fit_limits(ax_roots, x=np.append(points[:, 0], [-4.0, 1.0]),
+                           y=np.append(points[:, 1], [-2.5, 2.5]), fill=0.0)
         head = (f"L0 = {example.L0:.3f}, N0 = {example.N0:.3f} rad/s² (31); "
                 f"F(D) = D⁴ {example.F[1]:+.3f}D³ {example.F[2]:+.3f}D² {example.F[3]:+.3f}D "
                 f"{example.F[4]:+.3f} (35)")
         return "<br>".join([head, *text])
 
     return widgets.Panel("Example I: rolling after a sudden aileron deflection (cf. fig. 6)", controls, fig,
-                         update)
-
-
-def _set_limits(ax, values: np.ndarray) -> None:
-    finite = values[np.isfinite(values)]
-    low, high = (float(finite.min()), float(finite.max())) if finite.size else (-1.0, 1.0)
-    pad = 0.08 * max(high - low, 1e-3)
-    ax.set_ylim(low - pad, high + pad)
+                         update, animated=[*lines.values(), markers])

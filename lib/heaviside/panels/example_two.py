@@ -101,12 +101,12 @@ def example_two_panel(N_r: float = -0.712, U0_N_v: float = 2.40, N_p: float = -0
         lines["sideslip"].set_ydata(beta)
         for key in ("end_bank", "end_slip"):
             lines[key].set_xdata([example.duration, example.duration])
-        ax_bank.set_ylim(min(-1.0, bank.min() * 1.1), max(1.0, bank.max() * 1.1))
-        pad = 0.1 * max(np.ptp(beta), 1e-3)
-        ax_slip.set_ylim(beta.min() - pad, beta.max() + pad)
+        widgets.fit_limits(ax_bank, y=np.append(bank, [-1.0, 1.0]))
+        widgets.fit_limits(ax_slip, y=beta)
         during = beta[t <= example.duration]
         peak = during[np.argmax(np.abs(during))]
         return (f"{_roots_text(example)}<br>largest sideslip during the turn {peak:+.2f}°; "
                 f"β(0) = {beta[0]:+.1e}° (starts at zero)")
 
-    return widgets.Panel("Example II: sideslip in a 2-control turn (cf. fig. 7)", controls, fig, update)
+    return widgets.Panel("Example II: sideslip in a 2-control turn (cf. fig. 7)", controls, fig, update,
+                         animated=list(lines.values()))

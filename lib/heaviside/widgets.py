@@ -110,7 +110,7 @@ def dropdown(label: str, options: Mapping[str, Any] | list, value: Any = None) -
                       style={"description_width": "initial"})
 
 
-def fit_limits(ax, x=None, y=None, pad: float = 0.08, fill: float = 0.4) -> bool:
+def fit_limits(ax, x=None, y=None, pad: float = 0.08, fill: float = 0.4, grow: float = 0.25) -> bool:
     """Fit an axes' limits to data, but only when the data have outgrown or shrunk inside them.
 
     Limits that follow the data on every slider move force a full redraw each time (tick
@@ -126,6 +126,9 @@ def fit_limits(ax, x=None, y=None, pad: float = 0.08, fill: float = 0.4) -> bool
         Margin added on each side when the limits are reset, as a fraction of the data's span.
     fill : float
         Reset when the data span less than this fraction of the limits.
+    grow : float
+        Margin used instead of ``pad`` (when larger) when the data have outgrown the limits:
+        data that grow as a slider moves then need few resets.
 
     Returns
     -------
@@ -146,7 +149,8 @@ def fit_limits(ax, x=None, y=None, pad: float = 0.08, fill: float = 0.4) -> bool
         inside = current_low <= low and high <= current_high
         if inside and span >= fill * (current_high - current_low):
             continue
-        put(low - pad * span, high + pad * span)
+        margin = pad if inside else max(pad, grow)
+        put(low - margin * span, high + margin * span)
         changed = True
     return changed
 

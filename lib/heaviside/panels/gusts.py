@@ -36,13 +36,6 @@ def gust_forms(v1: float, K: float, n: float, m: float) -> dict[str, disturbance
             "C": disturbances.peaked_gust(K, n, m)}
 
 
-def _fit(ax, curves, floor: float = 1e-6) -> None:
-    low = min(float(np.min(c)) for c in curves)
-    high = max(float(np.max(c)) for c in curves)
-    pad = 0.08 * max(high - low, floor)
-    ax.set_ylim(low - pad, high + pad)
-
-
 def gust_panel(n: float = 1.0, m: float = 4.0, v1: float = 10.0, K: float = 20.0, U0: float | None = None,
                t_end: float = 8.0):
     """Fig. 4's gust forms and the airplane's rolling velocity in each, eqs. (23)-(26), (30)-(35).
@@ -97,8 +90,8 @@ def gust_panel(n: float = 1.0, m: float = 4.0, v1: float = 10.0, K: float = 20.0
             p = gust.response(numerator, F)(t)
             roll_lines[form].set_ydata(p)
             peaks[form] = p[np.argmax(np.abs(p))]
-        _fit(gust_ax, [line.get_ydata() for line in gust_lines.values()])
-        _fit(roll_ax, [line.get_ydata() for line in roll_lines.values()])
+        widgets.fit_limits(gust_ax, y=np.concatenate([line.get_ydata() for line in gust_lines.values()]))
+        widgets.fit_limits(roll_ax, y=np.concatenate([line.get_ydata() for line in roll_lines.values()]))
         n_, m_ = values["n"], values["m"]
         t_peak = math.log((n_ + m_) / n_) / m_
         return (f"largest |p| in 0-{t_end:g} s: "
@@ -111,7 +104,8 @@ def gust_panel(n: float = 1.0, m: float = 4.0, v1: float = 10.0, K: float = 20.0
         "v1": widgets.slider("$v_1$", v1, -30.0, 30.0, 0.5, unit="ft/s"),
         "K": widgets.slider("$K$", K, -60.0, 60.0, 1.0, unit="ft/s"),
     }
-    return widgets.Panel("Gust forms (fig. 4) and the rolling they cause", controls, fig, update)
+    return widgets.Panel("Gust forms (fig. 4) and the rolling they cause", controls, fig, update,
+                         animated=[*gust_lines.values(), *roll_lines.values()])
 
 
 def turn_panel(phi_max_deg: float | None = None, T: float | None = None, U0: float | None = None,
@@ -171,8 +165,8 @@ def turn_panel(phi_max_deg: float | None = None, T: float | None = None, U0: flo
         control["L"].set_data(t, L_c)
         control["N"].set_data(t, N_c)
         for ax, shown in ((spec_ax, curves.values()), (control_ax, (L_c, N_c))):
-            ax.set_xlim(0, T_now)
-            _fit(ax, list(shown))
+            widgets.fit_limits(ax, x=[0.0, T_now], pad=0.0, fill=0.999)  # the time axis is the turn
+            widgets.fit_limits(ax, y=np.concatenate(list(shown)))
         r_gap = np.max(np.abs(curves["r_small"] - curves["r"]))
         return (f"U0 = {derivs.U0:g} ft/s: max |L_c| = {np.max(np.abs(L_c)):.3f}, "
                 f"max |N_c| = {np.max(np.abs(N_c)):.3f} rad/s²; small-angle r is off by up to "
@@ -184,4 +178,5 @@ def turn_panel(phi_max_deg: float | None = None, T: float | None = None, U0: flo
         "U0": widgets.dropdown("$U_0$ (ft/s)", {f"{s:g}": s for s in airplane.tabulated_speeds},
                                airplane.example_i["U0"] if U0 is None else U0),
     }
-    return widgets.Panel("Turn specification (fig. 5) and the controls it needs", controls, fig, update)
+    return widgets.Panel("Turn specification (fig. 5) and the controls it needs", controls, fig, update,
+                         animated=[*spec.values(), *control.values()])

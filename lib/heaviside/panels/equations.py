@@ -100,4 +100,5 @@ def flight_condition_panel(U0: float = 88.5):
         return _coefficient_text(F, real)
 
     controls = {"U0": widgets.dropdown("flight condition", speeds, value=U0)}
-    return widgets.Panel("The stability quartic F(D) of (35) at the tabulated speeds", controls, fig, update)
+    return widgets.Panel("The stability quartic F(D) of (35) at the tabulated speeds", controls, fig, update,
+                         animated=[artists["F"], artists["roots"]])

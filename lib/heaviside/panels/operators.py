@@ -69,8 +69,7 @@ def update_pure_roll(artists: dict, ax, t: np.ndarray, L_p: float, L0: float) ->
         artists["tau"].set_data([], [])
         text = ("L<sub>p</sub> = 0: no damping in roll, so no steady value: "
                 "p = L<sub>0</sub> t grows without limit")
-    extent = max(float(np.max(np.abs(p))), 1e-3) * 1.15
-    ax.set_ylim(-extent if L0 < 0 else -0.05 * extent, extent if L0 >= 0 else 0.05 * extent)
+    widgets.fit_limits(ax, y=np.append(p, 0.0))
     return text
 
 
@@ -101,4 +100,4 @@ def pure_roll_panel(L_p: float = -3.23, L0: float = 1.68):
         return update_pure_roll(artists, ax, t, values["L_p"], values["L0"])
 
     title = "Pure rolling under a suddenly applied moment, eqs. (58)-(69)"
-    return widgets.Panel(title, controls, fig, update)
+    return widgets.Panel(title, controls, fig, update, animated=list(artists.values()))

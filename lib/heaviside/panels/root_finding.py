@@ -84,10 +84,19 @@ def draw_vector_chain(ax, diagram, legend: bool = True) -> dict:
 
 
 def _fit_square(ax, points: np.ndarray) -> None:
-    """Square limits around the polygon (and the origin), so the aspect stays equal."""
+    """Square limits around the polygon (and the origin), so the aspect stays equal.
+
+    The limits are kept while the polygon stays inside them and fills at least 40 % of their
+    side (as :func:`heaviside.widgets.fit_limits` does), so that most slider moves can be blitted.
+    """
     xs, ys = np.append(points.real, 0.0), np.append(points.imag, 0.0)
+    extent = max(xs.max() - xs.min(), ys.max() - ys.min(), 1e-6)
+    (x_low, x_high), (y_low, y_high) = ax.get_xlim(), ax.get_ylim()
+    inside = x_low <= xs.min() and xs.max() <= x_high and y_low <= ys.min() and ys.max() <= y_high
+    if inside and extent >= 0.4 * (x_high - x_low):
+        return
     centre = complex((xs.max() + xs.min()) / 2, (ys.max() + ys.min()) / 2)
-    half = 0.6 * max(xs.max() - xs.min(), ys.max() - ys.min(), 1e-6)
+    half = (0.6 if inside else 0.9) * extent  # head room when the polygon has outgrown the square
     ax.set_xlim(centre.real - half, centre.real + half)
     ax.set_ylim(centre.imag - half, centre.imag + half)
 
@@ -159,4 +168,5 @@ def vector_diagram_panel(R: float = 1.5, theta: float = 1.5, F=None):
         "R": widgets.slider("$R$", R, 0.2, 3.0, 0.005, unit="1/s"),
         "theta": widgets.slider(r"$\theta$", theta, 0.0, float(np.pi), 0.002, unit="rad"),
     }
-    return widgets.Panel("Vector diagram for a trial root D = R e^{iθ} (fig. 2)", controls, fig, update)
+    return widgets.Panel("Vector diagram for a trial root D = R e^{iθ} (fig. 2)", controls, fig, update,
+                         animated=[*chain.values(), trial["trial"]])

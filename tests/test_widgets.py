@@ -201,8 +201,9 @@ def test_fit_limits_keeps_limits_that_still_fit():
 
 def test_fit_limits_follows_data_that_leave_or_shrink():
     _, ax = widgets.live_figure()
+    assert widgets.fit_limits(ax, x=[0.0, 1.0], y=[0.0, 1.0])  # automatic limits are always set
     ax.set_xlim(0.0, 1.0)
-    assert not widgets.fit_limits(ax, x=[0.0, 1.0], y=[0.0, 1.0])  # default (0, 1) limits fit
+    assert not widgets.fit_limits(ax, x=[0.0, 1.0], y=[0.0, 1.0])
     assert widgets.fit_limits(ax, y=[0.0, 2.0])
     assert ax.get_ylim() == pytest.approx((-0.5, 2.5))  # outgrown: a margin of a quarter of the span
     assert widgets.fit_limits(ax, y=[0.0, 0.1])  # fills less than 40 %: zoom in

@@ -115,7 +115,8 @@ def fit_limits(ax, x=None, y=None, pad: float = 0.08, fill: float = 0.4, grow: f
 
     Limits that follow the data on every slider move force a full redraw each time (tick
     labels change); these change only when the data leave the current limits or fill less than
-    ``fill`` of them, so most moves keep the limits and a :class:`Panel` can blit them.
+    ``fill`` of them, so most moves keep the limits and a :class:`Panel` can blit them. Limits
+    never set before (matplotlib's automatic ones) are always set.
 
     Parameters
     ----------
@@ -136,7 +137,9 @@ def fit_limits(ax, x=None, y=None, pad: float = 0.08, fill: float = 0.4, grow: f
         True when any limit changed.
     """
     changed = False
-    for values, get, put in ((x, ax.get_xlim, ax.set_xlim), (y, ax.get_ylim, ax.set_ylim)):
+    axes = ((x, ax.get_xlim, ax.set_xlim, ax.get_autoscalex_on),
+            (y, ax.get_ylim, ax.set_ylim, ax.get_autoscaley_on))
+    for values, get, put, still_automatic in axes:
         if values is None:
             continue
         finite = np.asarray(values, dtype=float)
@@ -147,7 +150,7 @@ def fit_limits(ax, x=None, y=None, pad: float = 0.08, fill: float = 0.4, grow: f
         span = max(high - low, 1e-9 * max(1.0, abs(high)))
         current_low, current_high = get()
         inside = current_low <= low and high <= current_high
-        if inside and span >= fill * (current_high - current_low):
+        if inside and span >= fill * (current_high - current_low) and not still_automatic():
             continue
         margin = pad if inside else max(pad, grow)
         put(low - margin * span, high + margin * span)

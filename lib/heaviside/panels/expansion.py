@@ -102,10 +102,7 @@ def input_response_panel(n: float = 1.0, amplitude: float = 1.0, form: str = "si
         forced_line.set_ydata(forced)
         transient_line.set_ydata(transient)
         total_line.set_ydata(total)
-        shown = np.concatenate([total, forced, transient, input_values])
-        low, high = float(np.min(shown)), float(np.max(shown))
-        pad = 0.08 * max(high - low, 1e-3)
-        ax.set_ylim(low - pad, high + pad)
+        widgets.fit_limits(ax, y=np.concatenate([total, forced, transient, input_values]))
         return f"{_steady_text(form_now, n_now, A)}; x(0) = {total[0]:.2e} (starts from rest)"
 
     controls = {
@@ -114,4 +111,5 @@ def input_response_panel(n: float = 1.0, amplitude: float = 1.0, form: str = "si
         "form": widgets.dropdown("input", {label: key for label, key in _FORMS.items()}, form),
     }
     return widgets.Panel("Expansion theorem: response of (D + 2)/((D + 1)(D² + 0.6D + 4))",
-                         controls, fig, update)
+                         controls, fig, update,
+                         animated=[input_line, forced_line, transient_line, total_line])

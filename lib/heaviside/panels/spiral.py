@@ -82,16 +82,9 @@ def draw_construction(axes, artists: dict, coefficient: complex, root: complex, 
     artists["spiral_marks"].set_data(marked.real, marked.imag)
     artists["sum"].set_data(t, 2 * points.real)
     artists["sum_marks"].set_data(marks, 2 * marked.real)
-    _set_limits(axes[0], line.real, line.imag)
-    _set_limits(axes[1], np.append(points.real, 0), np.append(points.imag, 0))
-    _set_limits(axes[2], t, 2 * points.real)
-
-
-def _set_limits(ax, x: np.ndarray, y: np.ndarray) -> None:
-    pad_x = 0.06 * max(np.ptp(x), 1e-3)
-    pad_y = 0.06 * max(np.ptp(y), 1e-3)
-    ax.set_xlim(x.min() - pad_x, x.max() + pad_x)
-    ax.set_ylim(y.min() - pad_y, y.max() + pad_y)
+    widgets.fit_limits(axes[0], x=line.real, y=line.imag, pad=0.06)
+    widgets.fit_limits(axes[1], x=np.append(points.real, 0), y=np.append(points.imag, 0), pad=0.06)
+    widgets.fit_limits(axes[2], x=t, y=2 * points.real, pad=0.06)
 
 
 def example_i_term() -> tuple[complex, complex]:
@@ -159,4 +152,4 @@ def spiral_panel(t: float = 0.6, a: float | None = None, b: float | None = None,
         "b": widgets.slider("$b$", b, 0.2, 4.0, 0.02, unit="rad/s"),
     }
     return widgets.Panel("Logarithmic construction (fig. 3): line, spiral and pair sum", controls, fig,
-                         update)
+                         update, animated=[*artists.values(), *moving, radius])

@@ -4,7 +4,8 @@ Every panel builder in :mod:`heaviside.panels` (a function named ``*_panel``, ke
 arguments only, returning a :class:`heaviside.widgets.Panel`) is built with its defaults in
 this plain Python process, no browser. Its FIRST control is then swept over ~100 values
 across its range, and each move is timed: ``panel.set(name=value)`` (the update callback:
-recompute and update the artists, readout text) plus ``panel.figure.canvas.draw()`` (the
+recompute and update the artists, readout text, and the blit of the animated artists when
+nothing else changed) plus, when the move left the figure stale, ``fig.canvas.draw()`` (the
 full Agg render the browser's redraw request costs). Median and 95th percentile per panel
 are printed against the target: median <= 30 ms, p95 <= 60 ms.
 
@@ -83,6 +84,7 @@ class Timing:
     wall_ms: np.ndarray
     cpu_ms: np.ndarray
     messages: int
+    blitted: int = 0
 
     @staticmethod
     def median_p95(times_ms: np.ndarray) -> tuple[float, float]:
@@ -94,10 +96,20 @@ class Timing:
         return median <= TARGET_MEDIAN_MS and p95 <= TARGET_P95_MS
 
 
-def move(panel: widgets.Panel, name: str, value) -> None:
-    """One slider move as the browser sees it: the update callback, then the full redraw."""
+def move(panel: widgets.Panel, name: str, value) -> bool:
+    """One slider move as the browser sees it; True when it was blitted (no full redraw).
+
+    The update callback runs (``panel.set``); the Panel then either blits the artists it
+    animates (the figure is not stale) or leaves the figure stale for the browser's redraw
+    request, which is the full ``fig.canvas.draw()`` timed here.
+    """
     panel.set(**{name: value})
+    if panel.message is not None:  # a message instead of a plot: the figure keeps its last state
+        return False
+    if not panel.figure.stale:
+        return True
     panel.figure.canvas.draw()
+    return False
 
 
 def time_panel(name: str, build: Callable[[], widgets.Panel]) -> Timing:
@@ -108,15 +120,15 @@ def time_panel(name: str, build: Callable[[], widgets.Panel]) -> Timing:
     values = sweep_values(control)
     for value in values[:WARM_UP_MOVES]:
         move(panel, control_name, value)
-    wall, cpu, messages = [], [], 0
+    wall, cpu, messages, blitted = [], [], 0, 0
     for value in values:
         wall_start, cpu_start = time.perf_counter(), time.process_time()
-        move(panel, control_name, value)
+        blitted += move(panel, control_name, value)
         cpu.append((time.process_time() - cpu_start) * 1000.0)
         wall.append((time.perf_counter() - wall_start) * 1000.0)
         messages += panel.message is not None
     return Timing(name=name, control=control_name, wall_ms=np.array(wall), cpu_ms=np.array(cpu),
-                  messages=messages)
+                  messages=messages, blitted=blitted)
 
 
 def profile_panel(name: str, build: Callable[[], widgets.Panel], lines: int = 18) -> str:
@@ -157,13 +169,13 @@ def floor_timing(moves: int = MOVES) -> Timing:
 
 def table(timings: list[Timing]) -> str:
     """The results as a Markdown table (pasted into benchmarks/README.md)."""
-    rows = ["| panel | swept control | moves | messages | wall median / p95 (ms) | CPU median / p95 (ms) "
-            "| target met (wall, CPU) |",
-            "|---|---|---:|---:|---:|---:|---|"]
+    rows = ["| panel | swept control | moves | blitted | messages | wall median / p95 (ms) "
+            "| CPU median / p95 (ms) | target met (wall, CPU) |",
+            "|---|---|---:|---:|---:|---:|---:|---|"]
     for t in timings:
         wall, cpu = Timing.median_p95(t.wall_ms), Timing.median_p95(t.cpu_ms)
         met = ", ".join("yes" if Timing.meets_target(x) else "NO" for x in (t.wall_ms, t.cpu_ms))
-        rows.append(f"| `{t.name}` | `{t.control}` | {t.wall_ms.size} | {t.messages} | "
+        rows.append(f"| `{t.name}` | `{t.control}` | {t.wall_ms.size} | {t.blitted} | {t.messages} | "
                     f"{wall[0]:.1f} / {wall[1]:.1f} | {cpu[0]:.1f} / {cpu[1]:.1f} | {met} |")
     return "\n".join(rows)
 

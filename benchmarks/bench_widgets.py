@@ -189,8 +189,9 @@ def main() -> None:
     timings = [floor_timing(), *(time_panel(name, build) for name, build in builders)]
     load = ", ".join(f"{x:.2f}" for x in os.getloadavg())
     print(f"{os.cpu_count()} CPUs, load average {load} (other processes inflate these times)")
-    print(f"Slider latency: update callback + fig.canvas.draw(), {MOVES} moves of each panel's first control "
-          f"(target: median <= {TARGET_MEDIAN_MS:.0f} ms, p95 <= {TARGET_P95_MS:.0f} ms)\n")
+    print(f"Slider latency: update callback + blit, or full fig.canvas.draw(); {MOVES} moves of each "
+          f"panel's first control\n(target: median <= {TARGET_MEDIAN_MS:.0f} ms, "
+          f"p95 <= {TARGET_P95_MS:.0f} ms)\n")
     print(table(timings))
     if args.profile:
         for name, build in builders:

@@ -217,3 +217,14 @@ def test_fit_limits_ignores_non_finite_values_and_flat_data():
     low, high = ax.get_ylim()
     assert low < 2.0 < high and np.isfinite(low) and np.isfinite(high)
     assert not widgets.fit_limits(ax, y=[np.nan])
+
+
+def test_a_new_browser_view_gets_a_full_image(monkeypatch):
+    panel, _ = decay_panel()
+    canvas = panel.figure.canvas
+    sent = []
+    monkeypatch.setattr(canvas, "send_binary", lambda data: sent.append(data))
+    canvas._handle_msg({"content": {"data": {"method": "custom", "content": {"type": "initialized"}}},
+                        "buffers": []})
+    assert sent, "no image was sent to the new view"
+    assert not canvas.syncing_data_url  # ipympl's own handling of the message still ran

@@ -77,7 +77,20 @@ def live_figure(nrows: int = 1, ncols: int = 1, figsize: tuple[float, float] = (
     canvas.footer_visible = False
     canvas.resizable = False
     canvas.toolbar_visible = False
+    canvas.on_msg(_draw_when_shown)
     return fig, axes
+
+
+def _draw_when_shown(canvas, content, _buffers) -> None:
+    """When a browser view of the canvas starts, send it a full image of the figure.
+
+    The figure was drawn before any view existed; ipympl answers the view's "initialized"
+    message by resizing it (which clears the browser's canvas) but not by drawing, so a panel
+    could stay blank until its first slider move.
+    """
+    if content.get("type") == "initialized":
+        canvas._force_full = True
+        canvas.draw()
 
 
 def slider(label: str, value: float, min: float, max: float, step: float, unit: str = "",

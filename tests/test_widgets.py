@@ -219,12 +219,21 @@ def test_fit_limits_ignores_non_finite_values_and_flat_data():
     assert not widgets.fit_limits(ax, y=[np.nan])
 
 
-def test_a_new_browser_view_gets_a_full_image(monkeypatch):
+def test_a_new_browser_view_is_asked_to_fetch_a_full_image(monkeypatch):
     panel, _ = decay_panel()
     canvas = panel.figure.canvas
-    sent = []
-    monkeypatch.setattr(canvas, "send_binary", lambda data: sent.append(data))
+    events = []
+    monkeypatch.setattr(canvas, "send_event", lambda event_type, **kwargs: events.append(event_type))
     canvas._handle_msg({"content": {"data": {"method": "custom", "content": {"type": "initialized"}}},
                         "buffers": []})
-    assert sent, "no image was sent to the new view"
+    assert "draw" in events and canvas._force_full
     assert not canvas.syncing_data_url  # ipympl's own handling of the message still ran
+
+
+def test_stored_image_is_always_a_data_url():
+    """ipympl stores bare base64 while no view is attached; the browser then loads a broken image."""
+    panel, _ = decay_panel()
+    panel.set(a=2.0)
+    panel.figure.canvas.draw()
+    assert panel.figure.canvas.syncing_data_url
+    assert panel.figure.canvas._data_url.startswith("data:image/png;base64,iVBOR")

@@ -25,7 +25,9 @@ PanelMessage
 
 from __future__ import annotations
 
+import base64
 import html
+import io
 import traceback
 from collections.abc import Callable, Mapping, Sequence
 from typing import Any
@@ -36,6 +38,7 @@ import numpy as np
 from matplotlib import rcsetup
 from matplotlib.artist import Artist
 from matplotlib.figure import Figure
+from PIL import Image
 
 # Importing ipympl switches pyplot's backend to ipympl when matplotlib is already loaded; the
 # notebooks' static figures must stay inline PNGs, so the backend in force is put back.
@@ -59,6 +62,23 @@ class PanelMessage(ValueError):
 _figure_count = 0
 
 
+class _Canvas(Canvas):
+    """ipympl's canvas, keeping its stored image a valid ``data:`` URL.
+
+    While no browser view has started, ipympl stores each new image in ``_data_url`` as bare
+    base64; the browser's model then loads that as an image URL, gets a broken image (console:
+    "drawImage ... broken"), and can show a blank figure until the next slider move.
+    """
+
+    def send_binary(self, data):
+        if self.syncing_data_url:
+            pixels = self._last_buff.view(dtype=np.uint8).reshape((*self._last_buff.shape, 4))
+            with io.BytesIO() as png:
+                Image.fromarray(pixels).save(png, format="png")
+                self._data_url = "data:image/png;base64," + base64.b64encode(png.getvalue()).decode("ascii")
+        self.send({"data": '{"type": "binary"}'}, buffers=[data])
+
+
 def live_figure(nrows: int = 1, ncols: int = 1, figsize: tuple[float, float] = (7.0, 3.6), **kwargs):
     """A figure on an ipympl canvas (updates in place in a live kernel), in the suite's style.
 
@@ -70,7 +90,7 @@ def live_figure(nrows: int = 1, ncols: int = 1, figsize: tuple[float, float] = (
     use_style()
     fig = Figure(figsize=figsize, layout="constrained")
     axes = fig.subplots(nrows, ncols, **kwargs)
-    canvas = Canvas(fig)
+    canvas = _Canvas(fig)
     _figure_count += 1
     FigureManager(canvas, _figure_count)
     canvas.header_visible = False
@@ -90,7 +110,7 @@ def _draw_when_shown(canvas, content, _buffers) -> None:
     """
     if content.get("type") == "initialized":
         canvas._force_full = True
-        canvas.draw()
+        canvas.draw_idle()  # the view asks for the image once it has taken the resize
 
 
 def slider(label: str, value: float, min: float, max: float, step: float, unit: str = "",
@@ -297,9 +317,6 @@ class Panel:
         data = bundle[0] if isinstance(bundle, tuple) else bundle
         data = dict(data)
         data["text/plain"] = f"[interactive panel: {self.title}]"
-        # The canvas's own bundle holds a PNG of the figure, and making it gives the canvas the
-        # data URL its front end draws first: the URL ipympl stores while drawing with no front
-        # end attached lacks the "data:image/png;base64," prefix, and the browser then shows a
-        # broken image and never sizes the canvas.
+        # the canvas's own bundle holds a PNG of the figure (and sets the image its view starts with)
         data["image/png"] = self.figure.canvas._repr_mimebundle_()["image/png"]
         return data

@@ -205,8 +205,8 @@ def test_fit_limits_follows_data_that_leave_or_shrink():
     ax.set_xlim(0.0, 1.0)
     assert not widgets.fit_limits(ax, x=[0.0, 1.0], y=[0.0, 1.0])
     assert widgets.fit_limits(ax, y=[0.0, 2.0])
-    assert ax.get_ylim() == pytest.approx((-0.5, 2.5))  # outgrown: a margin of a quarter of the span
-    assert widgets.fit_limits(ax, y=[0.0, 0.1])  # fills less than 40 %: zoom in
+    assert ax.get_ylim() == pytest.approx((-1.0, 3.0))  # outgrown: a margin of half the span
+    assert widgets.fit_limits(ax, y=[0.0, 0.1])  # fills less than 30 %: zoom in
     assert ax.get_ylim()[1] < 0.2
     assert ax.get_xlim() == (0.0, 1.0)
 

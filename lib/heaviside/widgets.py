@@ -143,7 +143,7 @@ def dropdown(label: str, options: Mapping[str, Any] | list, value: Any = None) -
                       style={"description_width": "initial"})
 
 
-def fit_limits(ax, x=None, y=None, pad: float = 0.08, fill: float = 0.4, grow: float = 0.25) -> bool:
+def fit_limits(ax, x=None, y=None, pad: float = 0.08, fill: float = 0.3, grow: float = 0.5) -> bool:
     """Fit an axes' limits to data, but only when the data have outgrown or shrunk inside them.
 
     Limits that follow the data on every slider move force a full redraw each time (tick

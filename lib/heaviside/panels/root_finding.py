@@ -93,7 +93,7 @@ def _fit_square(ax, points: np.ndarray) -> None:
     extent = max(xs.max() - xs.min(), ys.max() - ys.min(), 1e-6)
     (x_low, x_high), (y_low, y_high) = ax.get_xlim(), ax.get_ylim()
     inside = x_low <= xs.min() and xs.max() <= x_high and y_low <= ys.min() and ys.max() <= y_high
-    if inside and extent >= 0.4 * (x_high - x_low):
+    if inside and extent >= 0.4 * (x_high - x_low) and not ax.get_autoscalex_on():  # kept, unless automatic
         return
     centre = complex((xs.max() + xs.min()) / 2, (ys.max() + ys.min()) / 2)
     half = (0.6 if inside else 0.9) * extent  # head room when the polygon has outgrown the square

@@ -166,7 +166,8 @@ def turn_panel(phi_max_deg: float | None = None, T: float | None = None, U0: flo
         control["N"].set_data(t, N_c)
         for ax, shown in ((spec_ax, curves.values()), (control_ax, (L_c, N_c))):
             widgets.fit_limits(ax, x=[0.0, T_now], pad=0.0, fill=0.999)  # the time axis is the turn
-            widgets.fit_limits(ax, y=np.concatenate(list(shown)))
+            # the curves scale with the bank: generous head room keeps most moves blitted
+            widgets.fit_limits(ax, y=np.concatenate(list(shown)), fill=0.2, grow=1.0)
         r_gap = np.max(np.abs(curves["r_small"] - curves["r"]))
         return (f"U0 = {derivs.U0:g} ft/s: max |L_c| = {np.max(np.abs(L_c)):.3f}, "
                 f"max |N_c| = {np.max(np.abs(N_c)):.3f} rad/s²; small-angle r is off by up to "

@@ -18,7 +18,8 @@ fit_limits
 slider, int_slider, dropdown
     Controls with LaTeX labels and units, updating while dragged.
 Panel
-    Controls + live figure + readout; routes bad slider settings to a message.
+    Controls + live figure + readout; blits the artists a move changes, and routes bad slider
+    settings to a message.
 PanelMessage
     Raise from an update callback to show a message (e.g. "double root here") instead of a plot.
 """

@@ -761,9 +761,7 @@ def sine(f, F, n, amplitude: float = 1.0) -> Response:
     ValueError
         Bad `f`, `F`, a non-real or non-finite `n`, or a non-finite `amplitude`.
     """
-    n = _scalar(n, "n", "a finite real frequency (rad/s)", False)
-    A = _scalar(amplitude, "amplitude", "a finite real number", False)
-    return _expand(*_validated(f, F), np.array([-0.5j * A, 0.5j * A]), np.array([1j * n, -1j * n]))
+    return _sinusoid(f, F, n, amplitude, weights=(-0.5j, 0.5j))
 
 
 def cosine(f, F, n, amplitude: float = 1.0) -> Response:
@@ -794,9 +792,14 @@ def cosine(f, F, n, amplitude: float = 1.0) -> Response:
     ValueError
         Bad `f`, `F`, a non-real or non-finite `n`, or a non-finite `amplitude`.
     """
+    return _sinusoid(f, F, n, amplitude, weights=(0.5, 0.5))
+
+
+def _sinusoid(f, F, n, amplitude, weights: tuple[complex, complex]) -> Response:
+    """Response to ``A (w+ e^{int} + w- e^{-int})``: sin for w = (-i/2, i/2), cos for (1/2, 1/2)."""
     n = _scalar(n, "n", "a finite real frequency (rad/s)", False)
     A = _scalar(amplitude, "amplitude", "a finite real number", False)
-    return _expand(*_validated(f, F), np.array([0.5 * A, 0.5 * A], complex), np.array([1j * n, -1j * n]))
+    return _expand(*_validated(f, F), A * np.array(weights, complex), np.array([1j * n, -1j * n]))
 
 
 def _validated(f, F):

@@ -125,17 +125,17 @@ def test_check_numbers_wants_the_right_count(capsys):
     assert capsys.readouterr().out.startswith("Expected a list of 2 numbers")
 
 
-def test_importing_widgets_keeps_the_static_figure_backend():
-    """ipympl switches pyplot to itself on import; notebooks' static figures must stay inline."""
-    import subprocess
-    import sys
+def test_importing_widgets_keeps_static_figures_inline_pngs_in_a_kernel():
+    """ipympl switches pyplot to itself on import; in a notebook, static figures must stay PNGs."""
+    import nbformat
+    from nbclient import NotebookClient
 
-    script = ("import matplotlib.pyplot as plt, matplotlib; import heaviside.widgets; "
-              "print(matplotlib.get_backend())")
-    env = {"MPLBACKEND": "module://matplotlib_inline.backend_inline", "PATH": ""}
-    result = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, env=env,
-                            check=True)
-    assert result.stdout.strip() == "module://matplotlib_inline.backend_inline"
+    notebook = nbformat.v4.new_notebook(cells=[nbformat.v4.new_code_cell(
+        "import matplotlib.pyplot as plt\nimport heaviside.widgets\nplt.plot([1, 2])\nplt.show()")])
+    notebook.metadata["kernelspec"] = {"name": "python3", "display_name": "Python 3", "language": "python"}
+    NotebookClient(notebook, timeout=120).execute()
+    shown = [output.get("data", {}) for output in notebook.cells[0].outputs]
+    assert any("image/png" in data for data in shown), shown
 
 
 def blitting_panel():

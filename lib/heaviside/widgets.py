@@ -29,6 +29,7 @@ from __future__ import annotations
 import base64
 import html
 import io
+import sys
 import traceback
 from collections.abc import Callable, Mapping, Sequence
 from typing import Any
@@ -46,10 +47,22 @@ from PIL import Image
 _backend_in_force = matplotlib.rcParams._get_backend_or_none()
 from ipympl.backend_nbagg import Canvas, FigureManager  # noqa: E402
 
-if _backend_in_force is None:
-    matplotlib.rcParams["backend"] = rcsetup._auto_backend_sentinel
-else:
-    matplotlib.use(_backend_in_force)
+_INLINE = "module://matplotlib_inline.backend_inline"
+
+
+def _restore_backend(backend: str | None) -> None:
+    """Put back the backend ipympl's import replaced; in IPython, inline with its PNG display."""
+    if backend is None:
+        matplotlib.rcParams["backend"] = rcsetup._auto_backend_sentinel
+        return
+    shell = sys.modules["IPython"].get_ipython() if "IPython" in sys.modules else None
+    if shell is not None and backend == _INLINE:
+        shell.enable_matplotlib("inline")  # also re-registers the PNG display of figures
+    else:
+        matplotlib.use(backend)
+
+
+_restore_backend(_backend_in_force)
 
 from heaviside.plots import use_style  # noqa: E402
 

@@ -2,25 +2,15 @@
 
 from __future__ import annotations
 
-import importlib.util
 import json
 import shutil
 from pathlib import Path
 
 import pytest
+from checkout import CHECKOUT, load_script
 
-CHECKOUT = Path(__file__).resolve().parents[1]
 NOTEBOOKS = CHECKOUT / "notebooks"
-
-
-def _stage_module():
-    spec = importlib.util.spec_from_file_location("book_stage", CHECKOUT / "book" / "stage.py")
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
-
-
-stage = _stage_module()
+stage = load_script("book/stage.py")
 
 
 def test_the_book_is_the_lessons_then_the_reference_then_the_guide():

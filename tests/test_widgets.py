@@ -41,6 +41,32 @@ def test_moving_a_control_updates_artists_in_place():
     assert list(panel.figure.axes[0].lines) == [line]  # the same artist, not a new plot
 
 
+def test_a_reset_inside_the_callback_runs_the_callback_once_per_move():
+    fig, ax = widgets.live_figure()
+    (line,) = ax.plot([0.0, 1.0], [0.0, 0.0])
+    controls = {"preset": widgets.dropdown("preset", {"low": 0.5, "high": 2.5}, 0.5),
+                "a": widgets.slider("$a$", 0.5, 0.0, 3.0, 0.1),
+                "b": widgets.slider("$b$", 0.5, 0.0, 3.0, 0.1)}
+    reset = widgets.ControlReset(controls)
+    runs = []
+
+    def update(values):
+        if reset.active:
+            return "resetting"
+        if values["a"] != values["preset"]:
+            values = reset.apply({"a": values["preset"], "b": values["preset"]})
+        runs.append(dict(values))
+        line.set_ydata([values["a"], values["b"]])
+        return f"a = {values['a']:.1f}, b = {values['b']:.1f}"
+
+    panel = widgets.Panel("presets", controls, fig, update)
+    runs.clear()
+    panel.controls["preset"].value = 2.5
+    assert runs == [{"preset": 2.5, "a": 2.5, "b": 2.5}]
+    assert panel.readout.value == "a = 2.5, b = 2.5"
+    assert reset.active is False
+
+
 def test_singular_setting_shows_a_message_and_keeps_the_last_figure():
     panel, line = decay_panel()
     panel.set(a=2.0)

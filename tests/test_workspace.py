@@ -1,15 +1,11 @@
 """The working copy (tools/workspace.py): lessons copied once, never overwritten, reset on request."""
 
-import importlib.util
 import json
-from pathlib import Path
 
 import pytest
+from checkout import CHECKOUT, load_script
 
-TOOL = Path(__file__).resolve().parents[1] / "tools" / "workspace.py"
-spec = importlib.util.spec_from_file_location("workspace", TOOL)
-workspace = importlib.util.module_from_spec(spec)
-spec.loader.exec_module(workspace)
+workspace = load_script("tools/workspace.py")
 
 
 @pytest.fixture
@@ -26,7 +22,7 @@ def test_prepare_copies_every_lesson_into_the_git_ignored_workspace(repo):
     assert sorted(path.name for path in made) == ["00_overview.ipynb", "07_example_I_rolling.ipynb"]
     assert (repo / "workspace" / "07_example_I_rolling.ipynb").read_text() == (
         repo / "notebooks" / "07_example_I_rolling.ipynb").read_text()
-    ignored = (Path(__file__).resolve().parents[1] / ".gitignore").read_text().split()
+    ignored = (CHECKOUT / ".gitignore").read_text().split()
     assert "workspace/" in ignored
 
 

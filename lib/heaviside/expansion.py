@@ -745,11 +745,12 @@ def exponential(f: PolyLike, F: PolyLike, n, amplitude=1.0) -> Response:
     n : float or complex
         Exponent, 1/s. If n is a root of F (resonance) the response has a ``t e^{nt}`` term.
     amplitude : float or complex
-        A. With complex n or A the response is complex-valued.
+        A.
 
     Returns
     -------
     Response
+        Real for real n and A; complex-valued when either is complex.
 
     Raises
     ------
@@ -800,26 +801,9 @@ def cosine(f: PolyLike, F: PolyLike, n, amplitude: float = 1.0) -> Response:
               + \sum_\lambda \frac{\lambda}{\lambda^2 + n^2}\frac{f(\lambda)}{F'(\lambda)}
               e^{\lambda t}\Big], \quad a + ib = \frac{f(in)}{F(in)}
 
-    Written as ``A/2 (e^{int} + e^{-int})`` and expanded by :func:`expand`.
-
-    Parameters
-    ----------
-    f, F : sequence of float, or sympy polynomial in D
-        Highest power first; deg f < deg F.
-    n : float
-        Circular frequency, rad/s.
-    amplitude : float
-        A.
-
-    Returns
-    -------
-    Response
-        Real.
-
-    Raises
-    ------
-    ValueError
-        Bad `f`, `F`, a non-real or non-finite `n`, or a non-finite `amplitude`.
+    Written as ``A/2 (e^{int} + e^{-int})`` and expanded by :func:`expand`. Parameters, the
+    resonance at ``in`` a root of F, the real :class:`Response` returned and the errors raised are
+    those of :func:`sine`.
     """
     return _sinusoid(f, F, n, amplitude, weights=(0.5, 0.5))
 

@@ -200,9 +200,8 @@ def lateral_state_space(derivatives, g: float) -> tuple[np.ndarray, np.ndarray]:
 
     Parameters
     ----------
-    derivatives : object with attributes U0, L_v, L_p, L_r, N_v, N_p, N_r (and Y_v, Y_r)
-    g : float
-        Gravity, ft/s²: the airplane's ``airplane.g``.
+    derivatives, g
+        As for :func:`lateral_numerators`.
 
     Returns
     -------

@@ -15,7 +15,6 @@ from __future__ import annotations
 import contextlib
 import functools
 import http.server
-import importlib.util
 import json
 import re
 import subprocess
@@ -25,22 +24,15 @@ from pathlib import Path
 from urllib.parse import unquote, urljoin, urlsplit
 
 import pytest
+from checkout import CHECKOUT, load_script
 from lab_browser import free_port, launch_chromium
 
 pytestmark = pytest.mark.timeout(600)
 
-CHECKOUT = Path(__file__).resolve().parents[2]
 SITE = CHECKOUT / "build" / "site"
 ARTIFACTS = Path(__file__).resolve().parent / "artifacts" / "site"
 
-def _stage_module():
-    spec = importlib.util.spec_from_file_location("book_stage", CHECKOUT / "book" / "stage.py")
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
-
-
-STAGE = _stage_module()
+STAGE = load_script("book/stage.py")
 LESSONS = STAGE.lesson_notebooks(CHECKOUT / "notebooks")
 NOTEBOOKS = STAGE.book_notebooks(CHECKOUT / "notebooks")   # every page of the book but its index
 PARTS = {"Lessons": [nb.name for nb in LESSONS], "Reference": list(STAGE.REFERENCE_PAGES),

@@ -111,26 +111,18 @@ class _Style:
     escape: Callable[[str], str]
 
 
-_MARKDOWN = _Style(
-    empty="*Lesson {lesson}: {missing}.*",
-    exercise="**Exercise {number}** (`{name}`). {question}",
-    answer="- **Answer:** {answer} (right {tolerance})",
-    how="- **How:** {solution}",
-    mistake="- **Typical mistake, {name}:** gives {value}; the hint: {hint}{note}",
-    not_told_apart=" — *the check does not tell this mistake apart*",
-    gap=("",),
-    escape=_markdown,
-)
-_TEXT = _Style(
-    empty="Lesson {lesson}: {missing}.",
-    exercise="Exercise {number} ({name}). {question}",
-    answer="  answer: {answer} (right {tolerance})",
-    how="  how: {solution}",
-    mistake="  mistake, {name}: gives {value}; the hint: {hint}{note}",
-    not_told_apart=" [not told apart by the check]",
-    gap=(),
-    escape=str,
-)
+#: Each template of a worked answer as (Markdown, plain text).
+_TEMPLATES = {
+    "empty": ("*Lesson {lesson}: {missing}.*", "Lesson {lesson}: {missing}."),
+    "exercise": ("**Exercise {number}** (`{name}`). {question}", "Exercise {number} ({name}). {question}"),
+    "answer": ("- **Answer:** {answer} (right {tolerance})", "  answer: {answer} (right {tolerance})"),
+    "how": ("- **How:** {solution}", "  how: {solution}"),
+    "mistake": ("- **Typical mistake, {name}:** gives {value}; the hint: {hint}{note}",
+                "  mistake, {name}: gives {value}; the hint: {hint}{note}"),
+    "not_told_apart": (" — *the check does not tell this mistake apart*", " [not told apart by the check]"),
+}
+_MARKDOWN = _Style(**{field: pair[0] for field, pair in _TEMPLATES.items()}, gap=("",), escape=_markdown)
+_TEXT = _Style(**{field: pair[1] for field, pair in _TEMPLATES.items()}, gap=(), escape=str)
 
 
 @dataclass(frozen=True)

@@ -57,8 +57,8 @@ from matplotlib.quiver import Quiver
 from heaviside.teaching.plots import use_style
 from heaviside.teaching.webplot import FigureView, nice_ticks
 
-__all__ = ["FigureMirror", "Panel", "PanelMessage", "dropdown", "fit_limits", "grid_start", "int_slider",
-           "live_figure", "mirror_problems", "plain_text", "slider"]
+__all__ = ["ControlReset", "FigureMirror", "Panel", "PanelMessage", "dropdown", "fit_limits", "grid_start",
+           "int_slider", "live_figure", "mirror_problems", "plain_text", "slider"]
 
 
 class PanelMessage(ValueError):
@@ -158,6 +158,34 @@ def dropdown(label: str, options: Mapping[str, Any] | list, value: Any = None) -
                       style={"description_width": "initial"})
 
 
+class ControlReset:
+    """Controls a panel's callback moves itself, e.g. to the values of a newly chosen flight condition.
+
+    Each value set from inside the callback fires the panel's observer again; while :meth:`apply`
+    runs, :attr:`active` is True and the callback returns at once (its readout is overwritten by
+    the outer run), so a reset costs one callback run, not one per control.
+
+    Parameters
+    ----------
+    controls : mapping of name -> ipywidgets ValueWidget
+        All of the panel's controls (the ones reset and the ones kept).
+    """
+
+    def __init__(self, controls: Mapping[str, w.ValueWidget]):
+        self.controls = controls
+        self.active = False
+
+    def apply(self, values: Mapping[str, Any]) -> dict[str, Any]:
+        """Set the named controls to ``values``; return every control's value afterwards, by name."""
+        self.active = True
+        try:
+            for name, value in values.items():
+                self.controls[name].value = value
+        finally:
+            self.active = False
+        return {name: control.value for name, control in self.controls.items()}
+
+
 def fit_limits(ax, x=None, y=None, pad: float = 0.08, fill: float = 0.3, grow: float = 0.5) -> bool:
     """Fit an axes' limits to data, but only when the data have outgrown or shrunk inside them.
 
@@ -255,7 +283,7 @@ class Panel:
         self.readout.add_class("heaviside-readout")
         self.errors = w.Output()
         self.message: str | None = None
-        self._batching = False
+        self._setting = ControlReset(self.controls)  # set() moves several controls, one callback run
         self.mirror: FigureMirror | None = None  # None when the figure stays on ipympl
         self.on_ipympl = bool(mirror_problems(figure))
         self.animated = tuple(animated) if self.on_ipympl else ()
@@ -331,16 +359,11 @@ class Panel:
         unknown = sorted(set(values) - set(self.controls))
         if unknown:
             raise ValueError(f"Panel {self.title!r}: no control named {unknown}; has {sorted(self.controls)}")
-        self._batching = True
-        try:
-            for name, value in values.items():
-                self.controls[name].value = value
-        finally:
-            self._batching = False
+        self._setting.apply(values)
         self.refresh()
 
     def _on_change(self, _change) -> None:
-        if not self._batching:
+        if not self._setting.active:
             self.refresh()
 
     def png(self) -> str:

@@ -118,25 +118,17 @@ def airplane_panel(airplane: str | None = None, U0: float | None = None, t_end: 
         "C_l": widgets.slider(r"$C_l$", C_l, -0.1, 0.1, 0.005),
         "C_n_per_C_l": widgets.slider(r"$C_n/C_l$", _ratio(C_l, C_n), -0.5, 0.5, 0.01),
     }
-    state = {"airplane": airplane, "resetting": False}
-
-    def reset_to(name):
-        state["resetting"] = True
-        try:
-            C_l, C_n, _ = aileron_coefficients(planes[name])
-            controls["C_l"].value = C_l
-            controls["C_n_per_C_l"].value = _ratio(C_l, C_n)
-        finally:
-            state["resetting"] = False
-        state["airplane"] = name
+    state = {"airplane": airplane}
+    reset = widgets.ControlReset(controls)
 
     def update(values):
-        if state["resetting"]:
+        if reset.active:
             return "resetting the aileron step to this airplane's…"
         name, speed = conditions[values["airplane"]]
         if name != state["airplane"]:
-            reset_to(name)
-            values = {key: control.value for key, control in controls.items()}
+            C_l, C_n, _ = aileron_coefficients(planes[name])
+            values = reset.apply({"C_l": C_l, "C_n_per_C_l": _ratio(C_l, C_n)})
+            state["airplane"] = name
         if values["C_l"] == 0:
             raise widgets.PanelMessage("C_l = 0: no aileron moment, nothing moves. Set a rolling moment.")
         plane = planes[name]

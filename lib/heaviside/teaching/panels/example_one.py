@@ -218,26 +218,18 @@ def example_one_panel(U0: float | None = None, t_end: float = 6.0, **start: floa
     fig, (ax, ax_roots) = widgets.live_figure(1, 2, figsize=(7.6, 3.2), width_ratios=[1.6, 1.0])
     lines = draw_roll_rate(ax, t=t)
     markers = draw_root_plane(ax_roots)["roots"]
-    state = {"U0": U0, "resetting": False}
+    state = {"U0": U0}
     controls = {name: widgets.slider(label, values[name], low, high, step, unit=unit)
                 for name, (label, low, high, step, unit) in _RANGES.items()}
     controls["condition"] = widgets.dropdown("flight condition", _condition_options(plane), U0)
-
-    def reset_to_condition(speed):
-        state["resetting"] = True
-        try:
-            for name, value in _tabulated_values(plane, speed).items():
-                controls[name].value = value
-        finally:
-            state["resetting"] = False
-        state["U0"] = speed
+    reset = widgets.ControlReset(controls)
 
     def update(values):
-        if state["resetting"]:
+        if reset.active:
             return "resetting the derivatives to the table…"
         if values["condition"] != state["U0"]:
-            reset_to_condition(values["condition"])
-            values = {name: control.value for name, control in controls.items()}
+            values = reset.apply(_tabulated_values(plane, values["condition"]))
+            state["U0"] = values["condition"]
         speed = state["U0"]
         derivs = LateralDerivatives(U0=speed, L_v=values["U0_L_v"] / speed, L_p=values["L_p"],
                                     L_r=values["L_r"], N_v=values["U0_N_v"] / speed, N_p=values["N_p"],

@@ -123,6 +123,7 @@ printed_results:
       t: [0, 0.2, 0.4, 0.6, 0.8, 1.0, 1.5, 2.0]
       value: [0.184, 0.186, 0.166, 0.130, 0.082, -0.030, -0.080, -0.110]
     initial_sum: -0.023          # -0.484 + 0.277 + 0.184
+    step_by_step_steps: [0.1, 0.05]   # fig. 6: the two steps (s) of the step-by-step integration
   example_II:
     Y0: {constant: 0.111, cos_t: -0.0888, cos_2t: -0.0222}   # (55)
     N0: {sin_t: -0.0846, sin_2t: -0.0423}                     # (55)

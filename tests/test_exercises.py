@@ -10,10 +10,10 @@ from heaviside.teaching.exercises import Exercise, Outcome, check, check_answer,
 SQUARE_ROOT_TWO = Exercise(
     name="99.root-two",
     question="√2?",
-    expected=lambda: math.sqrt(2),
+    compute=lambda: {"answer": math.sqrt(2)},
     rel_tol=0.01,
     unit="s",
-    mistakes=(exercises.sign_error(), *exercises.factor_two(), *exercises.degrees_for_radians()),
+    typical=(exercises.sign_error(), *exercises.factor_two(), *exercises.degrees_for_radians()),
     hint="Square it.",
 )
 
@@ -65,7 +65,7 @@ def test_right_and_wrong_display_distinctly_in_html():
 
 def test_a_tolerance_outside_zero_and_one_is_refused():
     with pytest.raises(ValueError, match="rel_tol: expected a number in"):
-        Exercise(name="99.x", question="", expected=lambda: 1.0, rel_tol=5)
+        Exercise(name="99.x", question="", compute=lambda: {"answer": 1.0}, rel_tol=5)
 
 
 def test_exercises_are_found_by_name_and_the_name_is_checked():

@@ -15,12 +15,13 @@ import importlib
 import json
 import re
 import sys
+import textwrap
 import types
 from pathlib import Path
 
 import pytest
 
-from heaviside.teaching.exercises import Exercise, lesson_exercises, sign_error, wrong_value
+from heaviside.teaching.exercises import Exercise, lesson_exercises
 from heaviside.teaching.guide import NOT_IN_LIBRARY, format_answer, worked_answers
 
 CHECKOUT = Path(__file__).resolve().parents[1]
@@ -192,14 +193,29 @@ def test_format_answer_gives_four_figures_and_the_unit():
 
 
 @pytest.fixture
-def fake_lesson(monkeypatch):
+def fake_lesson(monkeypatch, tmp_path):
     """A lesson "98" with one exercise whose second mistake gives the right answer (not told apart)."""
+    (tmp_path / "lesson98.yaml").write_text(textwrap.dedent("""\
+        area:
+          question: "Area of a {width:g} by {height:g} rectangle, in m²?"
+          unit: "m²"
+          rel_tol: 0.01
+          mistakes:
+            - sign: "Areas are positive."
+            - {value: same, name: "the right value", hint: "Never seen."}
+          hint: ""
+          solution: "{width:g} * {height:g} <the product>"
+        """), encoding="utf-8")
     module = types.ModuleType("heaviside.teaching.exercises.lesson98")
-    module.exercises = lambda: [Exercise(
-        name="98.area", question="Area of a 3 by 4 rectangle, in m²?", expected=lambda: 3.0 * 4.0,
-        unit="m²", rel_tol=0.01, solution="3 * 4 <the product>",
-        mistakes=(sign_error("Areas are positive."), wrong_value("the right value", 12.0, "Never seen.")))]
+    exec(textwrap.dedent("""\
+        def facts():
+            return {"width": 3.0, "height": 4.0}
+
+        def area():
+            return {"answer": 3.0 * 4.0, "same": 12.0}
+        """), module.__dict__)
     monkeypatch.setitem(sys.modules, module.__name__, module)
+    monkeypatch.setattr("heaviside.teaching.exercises.TEXTS", tmp_path)
     return module
 
 

@@ -1,9 +1,23 @@
 r"""The lessons' exercises and their self-checks.
 
-Each lesson NN with exercises has a module ``lessonNN`` here that defines its exercises
-(:class:`~heaviside.teaching.exercises.core.Exercise`): the question, how the answer is computed
-from the data file through the maths modules, the tolerance and the typical mistakes. A lesson
-calls a check by name, ``check("07.roll-half-time", answer)``, and never holds the answer itself.
+Each lesson NN with exercises has two files here. ``lessonNN.yaml`` holds the text: a mapping
+from each exercise's slug to its ``question``, ``unit`` (optional, default ""), ``rel_tol``
+(optional, default 0.02), ``hint``, ``solution`` and ``mistakes``, a list tried in its order, each
+item either a transformation of the right answer (``sign: HINT``, ``factor-two: HINT``,
+``degrees: HINT``; ``~`` for the default hint) or a named wrong value
+(``{value: KEY, name: TEXT, hint: TEXT}``). The texts may quote ``{placeholder}`` or
+``{placeholder:g}`` fields, plain names filled from the numbers ``facts()`` of ``lessonNN.py``
+returns, read from the data file, so that no number of the report is typed in them.
+``lessonNN.py`` holds the computation: ``facts()`` and, for each slug (``steady-roll-fast``), a
+function of the same name with underscores (``steady_roll_fast()``) returning a dict with the
+``"answer"`` and the value of each wrong-value KEY; its other functions are private (``_name``).
+To add an exercise, add its text to the YAML file and its function to the module, in the order
+the lesson asks it. :func:`lesson_exercises` builds the
+:class:`~heaviside.teaching.exercises.core.Exercise` objects from the two and refuses, with a
+ValueError naming the file, the exercise and the field, any mismatch between them.
+
+A lesson calls a check by name, ``check("07.roll-half-time", answer)``, and never holds the
+answer itself.
 
 Public API
 ----------
@@ -11,20 +25,30 @@ check
     Check an answer to the exercise of that name; returns a displayable Verdict.
 exercise, lesson_exercises
     Look up one exercise, or all of one lesson (for the instructor's guide and the tests).
+TEXTS
+    Where the ``lessonNN.yaml`` files are read from (this package's data).
 core
-    Exercise, Mistake, Verdict and the typical mistakes.
+    Exercise, Mistake, WrongValue, Verdict and the typical mistakes.
 """
 
 from __future__ import annotations
 
 import importlib
+import importlib.resources
+import inspect
 import re
+import string
+import types
+from collections.abc import Callable
+
+import yaml
 
 from heaviside.teaching.exercises.core import (
     Exercise,
     Mistake,
     Outcome,
     Verdict,
+    WrongValue,
     check_answer,
     degrees_for_radians,
     factor_two,
@@ -33,10 +57,12 @@ from heaviside.teaching.exercises.core import (
 )
 
 __all__ = [
+    "TEXTS",
     "Exercise",
     "Mistake",
     "Outcome",
     "Verdict",
+    "WrongValue",
     "check",
     "check_answer",
     "degrees_for_radians",
@@ -47,7 +73,16 @@ __all__ = [
     "wrong_value",
 ]
 
+#: Where the lessons' texts, ``lessonNN.yaml``, are read from.
+TEXTS = importlib.resources.files(__name__)
+
 _NAME = re.compile(r"(\d\d)\.[a-z0-9][a-z0-9-]*")
+_SLUG = re.compile(r"[a-z0-9][a-z0-9-]*")
+_TEXT_FIELDS = ("question", "hint", "solution", "unit")
+_REQUIRED = ("question", "hint", "solution", "mistakes")
+_KNOWN = (*_TEXT_FIELDS, "rel_tol", "mistakes")
+_TRANSFORMATIONS = {"sign": sign_error, "factor-two": factor_two, "degrees": degrees_for_radians}
+_WRONG_VALUE_FIELDS = ("value", "name", "hint")
 
 
 def lesson_exercises(lesson: str) -> dict[str, Exercise]:
@@ -61,7 +96,8 @@ def lesson_exercises(lesson: str) -> dict[str, Exercise]:
     Raises
     ------
     ValueError
-        When the lesson has no exercise module.
+        When the lesson has no exercise module, or its text ``lessonNN.yaml`` and its module
+        ``lessonNN.py`` do not match (the message names the file, the exercise and the field).
     """
     if not (isinstance(lesson, str) and re.fullmatch(r"\d\d", lesson)):
         raise ValueError(f"lesson: expected two digits such as '07'; got {lesson!r}")
@@ -71,7 +107,166 @@ def lesson_exercises(lesson: str) -> dict[str, Exercise]:
         if missing.name != f"heaviside.teaching.exercises.lesson{lesson}":
             raise
         raise ValueError(f"lesson: expected a lesson with exercises; got {lesson!r}") from None
-    return {item.name: item for item in module.exercises()}
+    return _Lesson(lesson, module).exercises()
+
+
+class _Lesson:
+    """One lesson's text (``lessonNN.yaml``) and computation (``lessonNN.py``), checked against each other."""
+
+    def __init__(self, lesson: str, module: types.ModuleType):
+        self.lesson, self.module = lesson, module
+        self.text_file = f"lesson{lesson}.yaml"
+        self.code_file = f"lesson{lesson}.py"
+        source = TEXTS / self.text_file
+        if not source.is_file():
+            raise ValueError(f"{self.text_file}: expected the texts of the exercises of {self.code_file}; "
+                             f"got no such file")
+        texts = yaml.safe_load(source.read_text(encoding="utf-8"))
+        if not (isinstance(texts, dict) and texts):
+            raise ValueError(f"{self.text_file}: expected a mapping of exercise slugs to their texts; "
+                             f"got {texts!r}")
+        self.texts = texts
+        self.facts = self._facts()
+        self.quoted: set[str] = set()
+
+    def exercises(self) -> dict[str, Exercise]:
+        """The exercises, by name, in the order of the text file."""
+        self._check_functions()
+        built = [self._exercise(slug, fields) for slug, fields in self.texts.items()]
+        unquoted = sorted(set(self.facts) - self.quoted)
+        if unquoted:
+            raise ValueError(f"{self.code_file}: facts(): expected only numbers that {self.text_file} "
+                             f"quotes; got also {unquoted}")
+        return {item.name: item for item in built}
+
+    def _facts(self) -> dict[str, float]:
+        facts = getattr(self.module, "facts", dict)()
+        if not isinstance(facts, dict):
+            raise ValueError(f"{self.code_file}: facts(): expected a dict of numbers; got {facts!r}")
+        for key, value in facts.items():
+            if isinstance(value, bool) or not isinstance(value, (int, float)):
+                raise ValueError(f"{self.code_file}: facts(): {key}: expected a number; got {value!r}")
+        return facts
+
+    def _check_functions(self) -> None:
+        """Every public function of the module is ``facts`` or the computation of a text's exercise."""
+        wanted = {slug.replace("-", "_") for slug in self.texts if isinstance(slug, str)}
+        for name, value in vars(self.module).items():
+            own = inspect.isfunction(value) and value.__module__ == self.module.__name__
+            if own and not name.startswith("_") and name != "facts" and name not in wanted:
+                raise ValueError(f"{self.code_file}: {name}(): expected an exercise of {self.text_file} "
+                                 f"(or a private name '_{name}'); got a function with no text")
+
+    def _where(self, slug: object) -> str:
+        return f"{self.text_file}: {self.lesson}.{slug}"
+
+    def _fields(self, slug: object, fields: object) -> dict:
+        if not (isinstance(slug, str) and _SLUG.fullmatch(slug)):
+            raise ValueError(f"{self.text_file}: expected an exercise slug such as 'roll-half-time'; "
+                             f"got {slug!r}")
+        if not isinstance(fields, dict):
+            raise ValueError(f"{self._where(slug)}: expected a mapping of {list(_KNOWN)}; got {fields!r}")
+        unknown = sorted(set(fields) - set(_KNOWN), key=str)
+        if unknown:
+            raise ValueError(f"{self._where(slug)}: {unknown[0]}: expected one of {list(_KNOWN)}; "
+                             f"got {unknown[0]!r}")
+        for key in _REQUIRED:
+            if key not in fields:
+                raise ValueError(f"{self._where(slug)}: {key}: expected a {key}; got none")
+        for key in _TEXT_FIELDS:
+            if key in fields and not isinstance(fields[key], str):
+                raise ValueError(f"{self._where(slug)}: {key}: expected a text; got {fields[key]!r}")
+        if not isinstance(fields["mistakes"], list):
+            raise ValueError(f"{self._where(slug)}: mistakes: expected a list; got {fields['mistakes']!r}")
+        return fields
+
+    def _fill(self, text: str, where: str) -> str:
+        for name, spec in _placeholders(text, where):
+            self.quoted.add(name)
+            if name not in self.facts:
+                raise ValueError(f"{where}: expected a placeholder among facts() of {self.code_file} "
+                                 f"{sorted(self.facts)}; got {{{name}{':' if spec else ''}{spec}}}")
+        try:
+            return text.format_map(self.facts)
+        except ValueError as bad:
+            raise ValueError(f"{where}: expected placeholders with a number's format; got {text!r} ({bad})") \
+                from None
+
+    def _exercise(self, slug: object, fields: object) -> Exercise:
+        fields = self._fields(slug, fields)
+        where = self._where(slug)
+        texts = {key: self._fill(fields[key], f"{where}: {key}") for key in _TEXT_FIELDS if key in fields}
+        typical = tuple(mistake for index, item in enumerate(fields["mistakes"])
+                        for mistake in self._mistakes(item, f"{where}: mistakes[{index}]"))
+        compute = self._compute(slug, [mistake.key for mistake in typical if isinstance(mistake, WrongValue)])
+        tolerance = {"rel_tol": fields["rel_tol"]} if "rel_tol" in fields else {}
+        try:
+            return Exercise(name=f"{self.lesson}.{slug}", compute=compute, typical=typical, **texts,
+                            **tolerance)
+        except ValueError as bad:
+            raise ValueError(f"{self.text_file}: {bad}") from None
+
+    def _mistakes(self, item: object, where: str) -> tuple[Mistake | WrongValue, ...]:
+        """The mistakes one item of ``mistakes`` stands for (a factor 2 or degrees: two)."""
+        if isinstance(item, dict) and len(item) == 1 and next(iter(item)) in _TRANSFORMATIONS:
+            kind, hint = next(iter(item.items()))
+            if hint is None:
+                made = _TRANSFORMATIONS[kind]()
+            elif isinstance(hint, str):
+                made = _TRANSFORMATIONS[kind](self._fill(hint, f"{where}: {kind}"))
+            else:
+                raise ValueError(f"{where}: {kind}: expected a hint or ~; got {hint!r}")
+            return made if isinstance(made, tuple) else (made,)
+        if isinstance(item, dict) and sorted(item) == sorted(_WRONG_VALUE_FIELDS):
+            for key in _WRONG_VALUE_FIELDS:
+                if not isinstance(item[key], str):
+                    raise ValueError(f"{where}: {key}: expected a text; got {item[key]!r}")
+            if item["value"] == "answer" or not item["value"].isidentifier():
+                raise ValueError(f"{where}: value: expected a key of the computed values other than "
+                                 f"'answer'; got {item['value']!r}")
+            return (WrongValue(self._fill(item["name"], f"{where}: name"), item["value"],
+                               self._fill(item["hint"], f"{where}: hint")),)
+        raise ValueError(f"{where}: expected one of {{sign|factor-two|degrees: HINT or ~}} or "
+                         f"{{value: KEY, name: TEXT, hint: TEXT}}; got {item!r}")
+
+    def _compute(self, slug: str, keys: list[str]) -> Callable[[], dict]:
+        """The exercise's function, its result checked against the wrong values its text names."""
+        function_name = slug.replace("-", "_")
+        function = getattr(self.module, function_name, None)
+        if not callable(function):
+            raise ValueError(f"{self.code_file}: {self.lesson}.{slug}: {function_name}(): expected the "
+                             f"function computing the exercise of {self.text_file}; got {function!r}")
+        wanted = {"answer", *keys}
+        where = f"{self.code_file}: {self.lesson}.{slug}: {function_name}()"
+
+        def compute() -> dict:
+            values = function()
+            found = sorted(values) if isinstance(values, dict) else values
+            if not isinstance(values, dict) or set(values) != wanted:
+                raise ValueError(f"{where}: expected a dict with the keys {sorted(wanted)} (the answer and "
+                                 f"the wrong values of {self.text_file}); got {found!r}")
+            return values
+
+        return compute
+
+
+def _placeholders(text: str, where: str) -> list[tuple[str, str]]:
+    """The ``(name, format spec)`` of each placeholder of ``text``: plain names only."""
+    try:
+        parsed = list(string.Formatter().parse(text))
+    except ValueError as bad:
+        raise ValueError(f"{where}: expected a text with {{name}} placeholders; got {text!r} ({bad})") \
+            from None
+    found = []
+    for _, name, spec, conversion in parsed:
+        if name is None:
+            continue
+        if not name.isidentifier() or conversion or "{" in spec:
+            shown = "{" + name + (f"!{conversion}" if conversion else "") + (f":{spec}" if spec else "") + "}"
+            raise ValueError(f"{where}: expected a placeholder {{name}} or {{name:format}} with a plain "
+                             f"name; got {shown}")
+        found.append((name, spec))
+    return found
 
 
 def exercise(name: str) -> Exercise:

@@ -1,20 +1,24 @@
 r"""Self-checks for the lessons' exercises: right or wrong, and a hint that names the mistake.
 
-An :class:`Exercise` holds how its expected value is computed (from the data file, through the
-maths modules), the tolerance, and the mistakes students typically make there, each as a
-transformation of the right answer (a sign error gives :math:`-x`, a lost factor 2 gives
-:math:`x/2` or :math:`2x`, degrees for radians :math:`180x/\pi`, the wrong root another root's
-value). :func:`check` compares a student's answer with the expected value and with each
-mistake's value and returns a :class:`Verdict`, which displays as styled HTML in Jupyter and as
-one plain line elsewhere. The expected value is never shown by a check; the instructor's guide
-reads it from :meth:`Exercise.expected_value`.
+An :class:`Exercise` holds how its values are computed (its answer and the wrong values of its
+typical mistakes, from the data file through the maths modules), the tolerance, and the mistakes
+students typically make there: a transformation of the right answer (a sign error gives
+:math:`-x`, a lost factor 2 gives :math:`x/2` or :math:`2x`, degrees for radians
+:math:`180x/\pi`) or a specific wrong value (:class:`WrongValue`, e.g. another root's). The
+lessons' exercises are built from their texts and computations by
+:func:`heaviside.teaching.exercises.lesson_exercises`. :func:`check_answer` compares a student's
+answer with the expected value and with each mistake's value and returns a :class:`Verdict`,
+which displays as styled HTML in Jupyter and as one plain line elsewhere. The expected value is
+never shown by a check; the instructor's guide reads it from :meth:`Exercise.expected_value`.
 
 Public API
 ----------
 Mistake, sign_error, factor_two, degrees_for_radians, wrong_value
     A typical mistake: how it transforms the right answer, and the hint naming it.
+WrongValue
+    A typical mistake giving one of the exercise's computed values.
 Exercise
-    An exercise: name, question, expected value (computed), tolerance, unit, mistakes, hint.
+    An exercise: name, question, computed values, tolerance, unit, mistakes, hint.
 Verdict
     The outcome of a check; ``bool(verdict)`` is True when right.
 check_answer
@@ -26,7 +30,7 @@ from __future__ import annotations
 import cmath
 import html
 import math
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
 from enum import Enum
 
@@ -35,6 +39,7 @@ __all__ = [
     "Mistake",
     "Outcome",
     "Verdict",
+    "WrongValue",
     "check_answer",
     "degrees_for_radians",
     "factor_two",
@@ -47,21 +52,18 @@ NO_ANSWER = "put your value in place of the `...` in the answer cell above, then
 
 @dataclass(frozen=True)
 class Mistake:
-    """A typical mistake: the value a student making it gets, and the hint that names it.
+    """A typical mistake: ``value(expected)`` is what it turns the right answer into; ``hint`` names it.
 
-    Parameters
-    ----------
-    name : str
-        Short name shown to the student, e.g. "a sign error".
-    value : callable
-        ``value(expected) -> complex``: what the mistake turns the right answer into.
-    hint : str
-        What to look at again.
+    ``name`` is shown to the student ("a sign error"), ``hint`` says what to look at again.
     """
 
     name: str
     value: Callable[[complex], complex]
     hint: str
+
+    def given(self, values: Mapping[str, complex]) -> Mistake:
+        """The mistake itself: its value is a transformation of the answer alone."""
+        return self
 
 
 def sign_error(hint: str = "Check the sign: which way does this quantity point, or grow?") -> Mistake:
@@ -83,9 +85,22 @@ def degrees_for_radians(hint: str = "Angles here are in radians unless a unit sa
             Mistake("radians where degrees were asked for", lambda x: x * math.pi / 180, hint))
 
 
-def wrong_value(name: str, value: complex | Callable[[], complex], hint: str) -> Mistake:
+def wrong_value(name: str, value: complex, hint: str) -> Mistake:
     """A specific wrong value, e.g. the same quantity computed for another root."""
-    return Mistake(name, lambda _x: value() if callable(value) else value, hint)
+    return Mistake(name, lambda _x: value, hint)
+
+
+@dataclass(frozen=True)
+class WrongValue:
+    """A typical mistake whose wrong value is the entry ``key`` of the exercise's computed values."""
+
+    name: str
+    key: str
+    hint: str
+
+    def given(self, values: Mapping[str, complex]) -> Mistake:
+        """The mistake with its value taken from ``values``, the exercise's values computed once."""
+        return wrong_value(self.name, values[self.key], self.hint)
 
 
 @dataclass(frozen=True)
@@ -99,14 +114,15 @@ class Exercise:
         takes it.
     question : str
         The question, as the lesson asks it (for the instructor's guide).
-    expected : callable
-        ``expected() -> complex`` computing the answer from the data and the maths modules.
+    compute : callable
+        ``compute() -> Mapping[str, complex]``: the answer under ``"answer"`` and the wrong value
+        of each :class:`WrongValue` under its key, from the data and the maths modules.
     rel_tol : float
         Relative tolerance of a right answer (stated to the student).
     unit : str
         Unit of the answer ("s", "rad/s", "" for a pure number).
-    mistakes : sequence of Mistake
-        Typical mistakes, recognised and named.
+    typical : sequence of Mistake or WrongValue
+        Typical mistakes, recognised and named, in the order the check tries them.
     hint : str
         The hint for a wrong answer that matches no known mistake.
     solution : str
@@ -115,10 +131,10 @@ class Exercise:
 
     name: str
     question: str
-    expected: Callable[[], complex]
+    compute: Callable[[], Mapping[str, complex]]
     rel_tol: float = 0.02
     unit: str = ""
-    mistakes: Sequence[Mistake] = field(default_factory=tuple)
+    typical: Sequence[Mistake | WrongValue] = field(default_factory=tuple)
     hint: str = ""
     solution: str = ""
 
@@ -129,7 +145,16 @@ class Exercise:
 
     def expected_value(self) -> complex:
         """The right answer, computed now from the data (for the guide and the tests)."""
-        return self.expected()
+        return self.compute()["answer"]
+
+    @property
+    def mistakes(self) -> tuple[Mistake, ...]:
+        """The typical mistakes, their wrong values computed now."""
+        return self.mistakes_given(self.compute())
+
+    def mistakes_given(self, values: Mapping[str, complex]) -> tuple[Mistake, ...]:
+        """The typical mistakes with their wrong values taken from ``values`` (what ``compute`` gave)."""
+        return tuple(mistake.given(values) for mistake in self.typical)
 
     def tolerance_text(self) -> str:
         """The tolerance in words, e.g. "within 2 %"."""
@@ -210,7 +235,7 @@ def check_answer(exercise: Exercise, answer: object) -> Verdict:
     Parameters
     ----------
     exercise : Exercise
-        The exercise; its expected value is computed now.
+        The exercise; its values are computed now, once.
     answer : number or Ellipsis
         The student's value; ``...`` (or None) means not answered yet.
 
@@ -226,12 +251,13 @@ def check_answer(exercise: Exercise, answer: object) -> Verdict:
     if value is None:
         return Verdict(exercise.name, Outcome.NOT_A_NUMBER,
                        f"got {answer!r}; enter a plain finite number, e.g. 0.5 or -3.2.")
-    expected = complex(exercise.expected_value())
+    values = exercise.compute()
+    expected = complex(values["answer"])
     unit = f" {exercise.unit}" if exercise.unit else ""
     if _close(value, expected, exercise.rel_tol):
         return Verdict(exercise.name, Outcome.RIGHT,
                        f"{_fmt(value)}{unit} is right ({exercise.tolerance_text()}).")
-    for mistake in exercise.mistakes:
+    for mistake in exercise.mistakes_given(values):
         if _close(value, complex(mistake.value(expected)), exercise.rel_tol):
             return Verdict(exercise.name, Outcome.KNOWN_MISTAKE,
                            f"{_fmt(value)}{unit} looks like {mistake.name}. {mistake.hint}")

@@ -1,4 +1,4 @@
-r"""Exercises of lesson 01, the Appendix's pure rolling (eqs. (58)-(69)): answers from the data file."""
+r"""Lesson 01's exercises, the Appendix's pure rolling (eqs. (58)-(69)); texts in lesson01.yaml."""
 
 from __future__ import annotations
 
@@ -6,12 +6,21 @@ import math
 
 from heaviside.airplane import load_airplane
 from heaviside.appendix import pure_roll_rate
-from heaviside.teaching.exercises.core import Exercise, sign_error, wrong_value
 from heaviside.teaching.panels.operators import example_i_roll as _example_i_roll
+
+#: The time (s) at which exercise 3 asks for the roll rate.
+PROBE_TIME = 0.5
+
+
+def facts() -> dict[str, float]:
+    """The numbers the texts quote: the table's fastest speed, Example I's speed (ft/s), the probe time."""
+    airplane = load_airplane()
+    return {"fast_speed": max(airplane.tabulated_speeds), "example_speed": airplane.example_i["U0"],
+            "probe_time": PROBE_TIME}
 
 
 def _fast_roll() -> tuple[float, float]:
-    """``(L_p, L0)`` at the fastest tabulated speed (150 ft/s): its L_p, and Example I's C_l, C_n by (31)."""
+    """``(L_p, L0)`` at the fastest tabulated speed: its L_p, and Example I's C_l, C_n by (31)."""
     airplane = load_airplane()
     condition, fast = airplane.example_i, max(airplane.tabulated_speeds)
     L0, _ = airplane.control_accelerations(condition["C_l"], condition["C_n"], fast)
@@ -22,59 +31,23 @@ def _steady(L_p: float, L0: float) -> float:
     return L0 / -L_p
 
 
-def exercises() -> list[Exercise]:
-    """The lesson's exercises, in its order."""
-    return [
-        Exercise(
-            name="01.steady-roll-fast",
-            question="At 150 ft/s (the table's L_p there, and L0 from (31) with Example I's C_l and C_n), "
-                     "what steady roll rate does pure rolling reach? Answer in rad/s, within 2 %.",
-            expected=lambda: _steady(*_fast_roll()),
-            unit="rad/s",
-            mistakes=(
-                sign_error("L_p is negative and L0 positive: the steady roll rate L0/(−L_p) is positive."),
-                wrong_value("Example I's speed instead of 150 ft/s", lambda: _steady(*_example_i_roll()),
-                            "That is the value at 88.5 ft/s: take L_p from the 150 ft/s row and recompute L0 "
-                            "with (31), where q grows with the square of the speed."),
-                wrong_value("L0 × L_p instead of L0 / L_p", lambda: -_fast_roll()[1] * _fast_roll()[0],
-                            "Set dp/dt = 0 in (58): 0 = p L_p + L0, so p = L0/(−L_p)."),
-            ),
-            hint="Where does dp/dt = 0 in (58)?",
-            solution="p_steady = L0/(−L_p), with L0 = C_l q S b/(m k_x²) at 150 ft/s.",
-        ),
-        Exercise(
-            name="01.time-to-90-percent",
-            question="At 150 ft/s, how long after the switch-on does p reach 90 % of its steady value? "
-                     "Answer in s, within 2 %.",
-            expected=lambda: math.log(10.0) / -_fast_roll()[0],
-            unit="s",
-            mistakes=(
-                sign_error("A time after the switch-on is positive."),
-                wrong_value("the time constant", lambda: 1.0 / -_fast_roll()[0],
-                            "1/(−L_p) is where p has covered 1 − 1/e = 63 %, not 90 %."),
-                wrong_value("e^(L_p t) = 0.9 instead of 0.1", lambda: math.log(1 / 0.9) / -_fast_roll()[0],
-                            "p/p_steady = 1 − e^(L_p t) = 0.9 means e^(L_p t) = 0.1."),
-                wrong_value("Example I's L_p", lambda: math.log(10.0) / -_example_i_roll()[0],
-                            "Use the damping in roll of the 150 ft/s row."),
-            ),
-            hint="Solve 1 − exp(L_p t) = 0.9 for t.",
-            solution="t = ln 10 / (−L_p).",
-        ),
-        Exercise(
-            name="01.half-damping",
-            question="Keep Example I's L0 but halve its damping in roll (L_p/2). What is p at t = 0.5 s? "
-                     "Answer in rad/s, within 2 %.",
-            expected=lambda: float(pure_roll_rate([0.5], _example_i_roll()[0] / 2, _example_i_roll()[1])[0]),
-            unit="rad/s",
-            mistakes=(
-                sign_error("The moment is positive and p starts at 0 rising: p(0.5) is positive."),
-                wrong_value("the full damping", lambda: float(pure_roll_rate([0.5], *_example_i_roll())[0]),
-                            "That is p(0.5) with the full L_p: use L_p/2 in (66)."),
-                wrong_value("the new steady value",
-                            lambda: _steady(_example_i_roll()[0] / 2, _example_i_roll()[1]),
-                            "That is where p ends up, not where it is at 0.5 s: use (66) at t = 0.5 s."),
-            ),
-            hint="Use (66), p = L0/L_p (e^(L_p t) − 1), with L_p replaced by L_p/2 and t = 0.5 s.",
-            solution="p = L0/(L_p/2) (exp(L_p/2 · 0.5) − 1).",
-        ),
-    ]
+def steady_roll_fast() -> dict[str, float]:
+    """The steady roll rate L0/(−L_p) at the fastest speed; Example I's instead, and L0 × L_p."""
+    L_p, L0 = _fast_roll()
+    return {"answer": _steady(L_p, L0), "example_speed": _steady(*_example_i_roll()), "product": -L0 * L_p}
+
+
+def time_to_90_percent() -> dict[str, float]:
+    """ln 10/(−L_p) at the fastest speed; the time constant, ln(1/0.9)/(−L_p) and Example I's L_p."""
+    L_p = _fast_roll()[0]
+    return {"answer": math.log(10.0) / -L_p, "time_constant": 1.0 / -L_p,
+            "ninety_percent_left": math.log(1 / 0.9) / -L_p,
+            "example_speed": math.log(10.0) / -_example_i_roll()[0]}
+
+
+def half_damping() -> dict[str, float]:
+    """p at PROBE_TIME with Example I's L0 and L_p/2, eq. (66); with the full L_p; the new steady value."""
+    L_p, L0 = _example_i_roll()
+    return {"answer": float(pure_roll_rate([PROBE_TIME], L_p / 2, L0)[0]),
+            "full_damping": float(pure_roll_rate([PROBE_TIME], L_p, L0)[0]),
+            "steady": _steady(L_p / 2, L0)}

@@ -1,0 +1,51 @@
+# Lesson 05's exercises: their texts. lesson05.py computes each answer and the wrong values named
+# here; {pair_sum_time:g} and {forced_frequency:g} are its facts(), the exercises' inputs.
+
+pair-sum:
+  question: "By (20), with Example I's c3 and λ3, what does the oscillatory pair contribute to the rate of
+    roll at t = {pair_sum_time:g} s?"
+  unit: "rad/s"
+  rel_tol: 0.03
+  mistakes:
+    - factor-two: "The pair λ3, λ4 gives twice the real part of one spiral: double the abscissa, once."
+    - value: angle_sign
+      name: "the angle θ0 with the wrong sign"
+      hint: "The angle of log c3 is negative: cos(bt + θ0) with θ0 < 0."
+  hint: "Add λ3 t to log c3, take the antilogarithm (e^x for the length, the angle as it is), and double
+    the real part."
+  solution: "2 R0 e^(at) cos(bt + θ0) at t = {pair_sum_time:g} s."
+
+spiral-half-time:
+  question: "How long does Example I's spiral take to shrink to half its radius?"
+  unit: "s"
+  mistakes:
+    - sign: "The radius R0 e^(at) shrinks because a < 0: solve e^(at) = 1/2 for a positive t."
+    - value: time_constant
+      name: "the time constant 1/|a|"
+      hint: "1/|a| is the time to fall to 1/e, not to one half."
+    - value: imaginary
+      name: "ln 2 / b"
+      hint: "b sets the turning; the radius is set by the real part a."
+    - value: log10
+      name: "log base 10"
+      hint: "Use the natural logarithm: e^(at) = 1/2 gives t = ln 2 / |a|."
+  hint: "The radius is R0 e^(at): solve e^(at) = 1/2."
+  solution: "ln 2 / |a| with a = Re λ3."
+
+forced-radius:
+  question: "For the forced circle of the same operator at n = {forced_frequency:g} rad/s, what is its
+    radius |f({forced_frequency:g}i)/F({forced_frequency:g}i)|?"
+  unit: "rad/s per unit input"
+  mistakes:
+    - value: unit_frequency
+      name: "the radius at n = 1 rad/s"
+      hint: "That is the circle drawn above, at n = 1; the exercise asks for n = {forced_frequency:g}."
+    - value: printed_slope
+      name: "F'(in) in place of F(in)"
+      hint: "The forced term is f(in)/F(in); F' is the misprint of (7)-(8)."
+    - value: real_frequency
+      name: "D = n in place of D = in"
+      hint: "A sine of frequency n puts D = in: evaluate at {forced_frequency:g}i, not at
+        {forced_frequency:g}."
+  hint: "Evaluate f({forced_frequency:g}i) and F({forced_frequency:g}i) and divide their moduli."
+  solution: "|f({forced_frequency:g}i)/F({forced_frequency:g}i)| of (41)'s numerator and (35a)."

@@ -126,13 +126,13 @@ class _Lesson:
             raise ValueError(f"{self.text_file}: expected a mapping of exercise slugs to their texts; "
                              f"got {texts!r}")
         self.texts = texts
-        self.facts = self._facts()
         self.quoted: set[str] = set()
+        self.facts = self._facts()
 
     def exercises(self) -> dict[str, Exercise]:
         """The exercises, by name, in the order of the text file."""
-        self._check_functions()
         built = [self._exercise(slug, fields) for slug, fields in self.texts.items()]
+        self._check_functions()
         unquoted = sorted(set(self.facts) - self.quoted)
         if unquoted:
             raise ValueError(f"{self.code_file}: facts(): expected only numbers that {self.text_file} "
@@ -150,7 +150,7 @@ class _Lesson:
 
     def _check_functions(self) -> None:
         """Every public function of the module is ``facts`` or the computation of a text's exercise."""
-        wanted = {slug.replace("-", "_") for slug in self.texts if isinstance(slug, str)}
+        wanted = {slug.replace("-", "_") for slug in self.texts}
         for name, value in vars(self.module).items():
             own = inspect.isfunction(value) and value.__module__ == self.module.__name__
             if own and not name.startswith("_") and name != "facts" and name not in wanted:

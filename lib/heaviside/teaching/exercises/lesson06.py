@@ -35,10 +35,11 @@ def turn_constant() -> dict[str, float]:
 
 
 def _steady_yaw_rate(small_angle: bool) -> float:
+    """The yaw rate in the middle of a turn of Example II's duration (the bank's flat top), rad/s."""
     plane = load_airplane()
-    bank = level_turn_bank(math.radians(STEADY_BANK_DEG), 2 * math.pi)
-    mid_turn = math.pi
-    return float(perfect_turn_yaw_rate(bank, mid_turn, plane.example_i["U0"], plane.g, small_angle))
+    duration = plane.example_ii.bank.duration
+    bank = level_turn_bank(math.radians(STEADY_BANK_DEG), duration)
+    return float(perfect_turn_yaw_rate(bank, duration / 2, plane.example_i["U0"], plane.g, small_angle))
 
 
 def steady_yaw_rate() -> dict[str, float]:

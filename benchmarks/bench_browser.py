@@ -62,7 +62,8 @@ REPRESENTATIVE = "06"  # the notebook whose first panel gets the time breakdown
 TARGET_MEDIAN_MS, TARGET_P95_MS, TARGET_RATIO, TARGET_FPS = 50.0, 100.0, 2.0, 20.0
 
 # Page-side instruments, installed before any page script: a log of the websocket messages the
-# page receives (time, size) while recording, and the timers of a key press and of a drag.
+# page receives (time, size, kind) and sends (time, 0, "sent " + kind) while recording, and the
+# timers of a key press and of a drag.
 PAGE_INSTRUMENTS = r"""
 (() => {
   const log = [];
@@ -74,10 +75,41 @@ PAGE_INSTRUMENTS = r"""
       this.addEventListener("message", (event) => {
         if (!recording) return;
         const d = event.data;
-        log.push([performance.now(), typeof d === "string" ? d.length : (d.byteLength ?? d.size ?? 0)]);
+        log.push([performance.now(), size(d), kind(d)]);
       });
     }
+    send(d) {
+      if (recording) log.push([performance.now(), 0, "sent " + kind(d)]);  // 0 bytes: not received
+      super.send(d);
+    }
   };
+  const size = (d) => (typeof d === "string" ? d.length : (d.byteLength ?? d.size ?? 0));
+  // What a kernel message is: "status busy", "comm_msg echo_update", ... (the websocket's v1
+  // binary framing: a count and offsets as little-endian uint64, then channel, header, parent
+  // header, metadata, content, buffers; or the older JSON text frame).
+  const text = new TextDecoder();
+  function kind(d) {
+    try {
+      let header, content;
+      if (typeof d === "string") {
+        const message = JSON.parse(d);
+        header = message.header; content = message.content;
+      } else if (d instanceof ArrayBuffer) {
+        const view = new DataView(d);
+        const offset = (i) => Number(view.getBigUint64(8 * (i + 1), true));
+        const part = (i) => JSON.parse(text.decode(new Uint8Array(d, offset(i), offset(i + 1) - offset(i))));
+        header = part(1); content = part(4);
+      } else {
+        return "?";
+      }
+      const type = header.msg_type;
+      if (type === "status") return "status " + content.execution_state;
+      if (type === "comm_msg") return "comm_msg " + (content.data && content.data.method);
+      return type;
+    } catch (error) {
+      return "?";
+    }
+  }
   function signature(target) {
     if (target.tagName !== "CANVAS") return target.textContent;
     if (!target.width || !target.height) return "";
@@ -112,7 +144,7 @@ PAGE_INSTRUMENTS = r"""
         const finish = (at) => {
           stop(); document.removeEventListener("keydown", onKey, {capture: true}); recording = false;
           resolve({latency: at === null ? null : at - keyAt,
-                   messages: log.map(([t, n]) => [t - keyAt, n])});
+                   messages: log.map(([t, n, k]) => [t - keyAt, n, k])});
         };
         if (target.tagName === "CANVAS") {
           stop = afterFrames((now) => {
@@ -129,16 +161,19 @@ PAGE_INSTRUMENTS = r"""
         }
       });
     },
-    // Records the time of every frame whose pixels changed, until stopWatch().
+    // Records the time of every frame whose pixels changed, until stopWatch(), and the messages.
     watch(target) {
       let last = signature(target);
       this.changes = [];
+      log.length = 0; recording = true;
       this.stopWatch = afterFrames((now) => {
         const current = signature(target);
         if (current !== last) { this.changes.push(now); last = current; }
       });
       return performance.now();
     },
+    // The messages logged since watch(), as [time, bytes, kind]; stops the log.
+    takeLog() { recording = false; return log.slice(); },
   };
 })();
 """
@@ -226,9 +261,10 @@ class CaseResult:
     latencies: list[float] = field(default_factory=list)
     missed: int = 0
     drag_fps: float | None = None
+    drag_sends_per_s: float | None = None  # slider values the page sent the kernel during the drag
     drag_tail_ms: float | None = None
     final_ok: bool | None = None
-    messages: list[list[list[float]]] = field(default_factory=list)
+    messages: list[list[list]] = field(default_factory=list)  # per move: [ms after the key, bytes, kind]
 
     @property
     def label(self) -> str:
@@ -260,7 +296,7 @@ class Timer:
         return ({"ArrowRight": "ArrowLeft", "ArrowLeft": "ArrowRight"}[key]) if at_end else key
 
     def press(self, handle, target, key: str) -> dict:
-        """One key press on the focused handle; {latency (ms) or None, messages [[t, bytes], ...]}."""
+        """One key press on the focused handle; {latency (ms) or None, messages [[t, bytes, kind], ...]}."""
         handle.focus()
         target.evaluate("(t, ms) => window.__bench.armKey(t, ms)", LATENCY_TIMEOUT_MS)
         self.page.keyboard.press(key)
@@ -315,8 +351,11 @@ class Timer:
         self.page.mouse.up()
         self.settle(target, quiet_ms=1000)
         changes = self.page.evaluate("() => { window.__bench.stopWatch(); return window.__bench.changes; }")
+        log = self.page.evaluate("() => window.__bench.takeLog()")
         during = [t for t in changes if started <= t <= released]
         result.drag_fps = len(during) / ((released - started) / 1000)
+        sends = [t for t, _, kind in log if kind.startswith("sent comm_msg") and started <= t <= released]
+        result.drag_sends_per_s = len(sends) / ((released - started) / 1000)
         result.drag_tail_ms = max(0.0, changes[-1] - released) if changes else None
         result.final_ok = self.final_frame_is_final_value(handle, target)
 
@@ -450,10 +489,10 @@ def import_rss() -> list[tuple[str, float, float]]:
 
 def breakdown_lines(case: CaseResult, kernel: dict[str, float] | None = None) -> list[str]:
     """Where a move's time goes for ``case``: page-side messages/bytes/arrival; kernel-side costs if given."""
-    counts = [len(m) for m in case.messages]
-    total = [sum(n for _, n in m) for m in case.messages]
+    counts = [sum(not kind.startswith("sent ") for _, _, kind in m) for m in case.messages]
+    total = [sum(n for _, n, _ in m) for m in case.messages]
     largest_at = [max(m, key=lambda item: item[1])[0] for m in case.messages if m]
-    largest = [max(n for _, n in m) for m in case.messages if m]
+    largest = [max(n for _, n, _ in m) for m in case.messages if m]
     after = [lat - at for lat, at in zip(case.latencies, largest_at, strict=False)]
     lines = [
         f"where the time goes, {case.label} (median of {len(case.latencies)} moves):",
@@ -463,6 +502,7 @@ def breakdown_lines(case: CaseResult, kernel: dict[str, float] | None = None) ->
         f"  page: key -> largest message arrives {statistics.median(largest_at):.1f} ms; "
         f"its arrival -> pixels changed (decode + paint + frame) {statistics.median(after):.1f} ms",
     ]
+    lines.append("  page: arrivals after the key (median ms, in order): " + message_timeline(case.messages))
     if kernel is not None:
         lines.append(f"  kernel (this process, same panel): a move (callback + mirror) "
                      f"{kernel['move_ms']:.1f} ms, the mirror alone {kernel['mirror_ms']:.1f} ms, "
@@ -470,15 +510,33 @@ def breakdown_lines(case: CaseResult, kernel: dict[str, float] | None = None) ->
     return lines
 
 
+def message_timeline(messages: list[list[list]]) -> str:
+    """Each kind of message a move brings ("status busy", "comm_msg echo_update", ...), its median arrival.
+
+    The k-th message of a kind in a move is its own entry ("comm_msg update #2"), so a move that
+    sends the figure's data and then the readout shows both.
+    """
+    arrivals: dict[str, list[float]] = {}
+    for move in messages:
+        seen: dict[str, int] = {}
+        for at, _, kind in move:
+            seen[kind] = seen.get(kind, 0) + 1
+            name = kind if seen[kind] == 1 else f"{kind} #{seen[kind]}"
+            arrivals.setdefault(name, []).append(at)
+    ordered = sorted(arrivals.items(), key=lambda item: statistics.median(item[1]))
+    return ", ".join(f"{name} {statistics.median(times):.1f}" for name, times in ordered)
+
+
 def print_table(results: list[CaseResult], floor: float) -> None:
     print(f"\n{'case':58s} {'moves':>5s} {'miss':>4s} {'median':>7s} {'p95':>7s} {'ratio':>6s} "
-          f"{'drag fps':>8s} {'tail ms':>7s} final")
+          f"{'drag fps':>8s} {'sends/s':>7s} {'tail ms':>7s} final")
     for r in results:
         fps = f"{r.drag_fps:8.1f}" if r.drag_fps is not None else f"{'-':>8s}"
+        sends = f"{r.drag_sends_per_s:7.1f}" if r.drag_sends_per_s is not None else f"{'-':>7s}"
         tail = f"{r.drag_tail_ms:7.0f}" if r.drag_tail_ms is not None else f"{'-':>7s}"
         final = {True: "yes", False: "NO", None: "-"}[r.final_ok]
         print(f"{r.label[:58]:58s} {len(r.latencies):5d} {r.missed:4d} {r.median():7.1f} {r.p95():7.1f} "
-              f"{r.median() / floor:6.2f} {fps} {tail} {final}")
+              f"{r.median() / floor:6.2f} {fps} {sends} {tail} {final}")
 
 
 def main() -> None:

@@ -3,6 +3,8 @@ airplanes, the template, and every kind of bad file (report: (2), (30)-(31))."""
 
 import copy
 import math
+import subprocess
+import sys
 
 import numpy as np
 import pytest
@@ -10,6 +12,7 @@ import sympy as sp
 import yaml
 
 import heaviside as hv
+from heaviside import airplane as airplane_module
 from heaviside.airplane import DATA_DIRECTORY, DEFAULT_AIRPLANE_PATH
 
 # Conversion factors written out independently of pint (exact by definition, or derived from them).
@@ -338,3 +341,20 @@ def test_a_section_missing_from_the_report_file_is_named_when_needed(document, w
     with pytest.raises(hv.AirplaneDataError, match=r"variant\.yaml: printed_results: expected the optional "
                                                    r"section 'printed_results'"):
         hv.example_one(plane, source="printed")
+
+
+@pytest.mark.parametrize("kind, unit", [(kind, unit) for kind, units in airplane_module._AS_INTERNAL.items()
+                                        for unit in sorted(units)])
+def test_a_unit_written_as_the_internal_one_is_what_pint_makes_of_it(kind, unit):
+    # a trailing space: not the shortcuts spelling, so pint converts it
+    pint_factor = airplane_module._conversion_factor.__wrapped__(unit + " ", kind)
+    assert pint_factor == 1.0
+
+
+def test_the_reports_airplane_loads_without_pint_and_a_conversion_loads_it():
+    template = DATA_DIRECTORY / "templates" / "airplane_template.yaml"   # one speed in knots
+    code = ("import sys, heaviside as hv\n"
+            "hv.load_airplane(); hv.load_airplane('navion'); print('pint' in sys.modules)\n"
+            f"hv.load_airplane({str(template)!r}); print('pint' in sys.modules)")
+    loaded = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
+    assert loaded.split() == ["False", "True"]

@@ -23,7 +23,8 @@ The file
 Every physical quantity is a mapping ``{value: number, unit: text}``. Units are read with pint:
 any unit of the right dimension (SI or imperial) is converted to the internal units (ft, slug,
 lbf, s, rad; slug ft², slug/ft³, ft/s²). A unit of the wrong dimension or an unknown unit is an
-error.
+error. A unit written exactly as the internal one (``ft/s``, ``slug ft^2``, ``1/s``, ...) needs
+no conversion, and pint (some 30 MiB) is loaded only for a file that needs one.
 
 Public API
 ----------
@@ -57,7 +58,6 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-import pint
 import yaml
 
 __all__ = [
@@ -463,7 +463,10 @@ def _is_finite_number(value: object) -> bool:
 
 
 @functools.cache
-def _units() -> pint.UnitRegistry:
+def _units():
+    """pint's unit registry, loaded on the first unit that needs a conversion."""
+    import pint
+
     return pint.UnitRegistry()
 
 
@@ -495,6 +498,15 @@ _KINDS = {
     "per_radian": _Kind("1 / rad", "a non-dimensional derivative per radian (e.g. 1/rad, 1/deg, \"1\")"),
 }
 
+#: Unit texts that are a kind's internal unit as written (factor 1, no pint needed), by kind.
+_AS_INTERNAL = {
+    "length": {"ft"}, "area": {"ft^2"}, "weight": {"lb", "lbf"}, "mass": {"slug"},
+    "inertia": {"slug ft^2"}, "acceleration": {"ft/s^2"}, "density": {"slug/ft^3"},
+    "speed": {"ft/s"}, "per_second": {"1/s"}, "per_second_squared": {"1/s^2"},
+    "speed_per_rate": {"ft/s"}, "angle_deg": {"deg"}, "angle_rad": {"rad"}, "frequency": {"rad/s"},
+    "time": {"s"}, "ratio": {"1"}, "per_radian": {"1/rad"},
+}
+
 _POUND = re.compile(r"\b(?:lbs?|pounds?)\b")
 
 
@@ -505,10 +517,14 @@ class _UnitProblem(Exception):
 @functools.cache
 def _conversion_factor(unit: str, kind: str) -> float:
     """The factor from ``unit`` to the internal unit of ``kind`` (``lb`` is pound-force for a weight)."""
+    if unit in _AS_INTERNAL[kind]:
+        return 1.0
     wanted = _KINDS[kind]
     if kind == "weight":
         unit = _POUND.sub("lbf", unit)
     units = _units()
+    import pint
+
     try:
         quantity = units.Quantity(1.0, unit)
     except (pint.PintError, ValueError, TypeError, AttributeError, SyntaxError) as error:

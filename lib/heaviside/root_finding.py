@@ -83,7 +83,8 @@ def real_roots_on_axis(F: PolyLike, lower: float, upper: float, samples: int = 2
     """The real roots of F(D) = 0 in [lower, upper], read off the real-axis curve (eq. (37)).
 
     F is sampled at ``samples`` equally spaced points; each change of sign brackets a root,
-    which is then refined by Brent's method (``scipy.optimize.brentq``).
+    which is then refined by bisection (all brackets at once) until the bracket is as narrow
+    as floating point allows.
 
     Parameters
     ----------
@@ -109,7 +110,6 @@ def real_roots_on_axis(F: PolyLike, lower: float, upper: float, samples: int = 2
     Like reading a plotted curve, this finds only roots where F changes sign: a double root
     (the curve touching the axis) or two roots closer than the sample spacing are missed.
     """
-    from scipy.optimize import brentq  # scipy.optimize loads only for this function
     lower = finite_real(lower, "lower")
     upper = finite_real(upper, "upper")
     if not lower < upper:
@@ -117,10 +117,25 @@ def real_roots_on_axis(F: PolyLike, lower: float, upper: float, samples: int = 2
     x = np.linspace(lower, upper, positive_int(samples, "samples", minimum=2))
     values = real_axis_curve(F, x)
     coefficients = as_poly(F, "F")
-    found = list(x[values == 0])
-    for k in np.flatnonzero(values[:-1] * values[1:] < 0):
-        found.append(brentq(lambda d: np.polyval(coefficients, d), x[k], x[k + 1], xtol=1e-14, rtol=1e-14))
-    return np.sort(np.array(found, dtype=float))
+    brackets = np.flatnonzero(values[:-1] * values[1:] < 0)
+    refined = _bisect(coefficients, x[brackets], x[brackets + 1])
+    return np.sort(np.concatenate([x[values == 0], refined]))
+
+
+def _bisect(coefficients: np.ndarray, left: np.ndarray, right: np.ndarray) -> np.ndarray:
+    """Bisect every bracket ``[left, right]`` (F changes sign across each) down to adjacent floats."""
+    sign_left = np.sign(np.polyval(coefficients, left))
+    for _ in range(1100):  # enough halvings to reach adjacent floats from any finite bracket
+        middle = 0.5 * (left + right)
+        open_ = (middle > left) & (middle < right)
+        if not open_.any():
+            break
+        sign_middle = np.sign(np.polyval(coefficients, middle))
+        same = (sign_middle == sign_left) & open_
+        left = np.where(same, middle, left)
+        right = np.where(open_ & ~same, middle, right)
+    exact = np.polyval(coefficients, left) == 0
+    return np.where(exact, left, 0.5 * (left + right))
 
 
 def split_estimates(F: PolyLike) -> tuple[float, float]:

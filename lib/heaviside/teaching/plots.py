@@ -29,6 +29,8 @@ import matplotlib.pyplot as plt
 import numpy as np
 from matplotlib.artist import Artist
 
+from heaviside.teaching.kernel_memory import release_after_every_cell
+
 __all__ = ["COLORS", "STYLE", "axes_or_new", "draw_reference", "figure", "find_artist", "label_time",
            "labelled", "use_style"]
 
@@ -63,8 +65,14 @@ STYLE = {
 
 
 def use_style() -> None:
-    """Apply the suite's matplotlib style (:data:`STYLE`) to all later figures."""
+    """Apply the suite's matplotlib style (:data:`STYLE`) to all later figures.
+
+    In a kernel, also return the memory each cell freed to the operating system after it
+    (:func:`heaviside.teaching.kernel_memory.release_after_every_cell`), so a lesson's kernel does
+    not grow with every figure it draws.
+    """
     mpl.rcParams.update(STYLE)
+    release_after_every_cell()
 
 
 def figure(nrows: int = 1, ncols: int = 1, figsize: tuple[float, float] | None = None, **kwargs):

@@ -6,12 +6,22 @@ and comparing. :func:`check_against_scipy` does that once for every notebook and
 deterministic line: the verdict, the tolerance and the largest difference (rounded up to a power
 of ten, so the line does not change with the last bits of round-off).
 
+scipy (its integrate, linalg, optimize and special modules: about 55 MiB) is loaded only for the
+integration, and, where the operating system can fork (Linux, macOS), in a short-lived child
+process: the child is a copy of the kernel (it sees the same right-hand side, closures and all),
+imports scipy, integrates, sends back scipy's values and exits. A lesson's kernel so never holds
+scipy, and a class's many kernels stay lean; the values are scipy's own, bit for bit, and a
+warning scipy raises in the child is raised again in the kernel. Where scipy is already loaded,
+or fork is not available, the integration runs in the process itself.
+
 Public API
 ----------
 check_against_scipy
     Integrate :math:`\dot x = f(t, x)` with solve_ivp and compare one component with a curve.
 linear_system
     The right-hand side :math:`A x + u(t)` of a linear system with a forcing vector or function.
+controllable_form
+    A state-space form (A, B, C, D) of ``x = f(D)/F(D) u``, the one ``scipy.signal.tf2ss`` gives.
 ScipyCheck
     The comparison: scipy's values, the largest difference, the verdict.
 """
@@ -19,13 +29,18 @@ ScipyCheck
 from __future__ import annotations
 
 import math
+import os
+import pickle
+import sys
+import warnings
 from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.integrate import solve_ivp
 
-__all__ = ["ScipyCheck", "check_against_scipy", "linear_system"]
+from heaviside.checks import PolyLike, as_poly, expected
+
+__all__ = ["ScipyCheck", "check_against_scipy", "controllable_form", "integrate", "linear_system"]
 
 
 @dataclass(frozen=True)
@@ -93,6 +108,49 @@ def linear_system(A, forcing) -> Callable[[float, np.ndarray], np.ndarray]:
     return lambda _time, x: A @ x + constant
 
 
+def controllable_form(f: PolyLike, F: PolyLike) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    r"""A state-space form of :math:`x = \frac{f(D)}{F(D)} u` (eq. (6)'s operator), for an integrator.
+
+    The controllable canonical form: with :math:`F = a_0 D^n + a_1 D^{n-1} + \dots + a_n` and the
+    numerator padded to n + 1 coefficients and divided by :math:`a_0`, the first row of A is
+    :math:`-a_1/a_0, \dots, -a_n/a_0`, ones stand below the diagonal, :math:`B = e_1`,
+    :math:`C = b_{1..n} - b_0 a_{1..n}/a_0` and :math:`D = b_0`: the matrices
+    ``scipy.signal.tf2ss(f, F)`` returns, computed without loading scipy.
+
+    Parameters
+    ----------
+    f, F : sequence of float
+        Numerator and denominator, highest power first; deg f <= deg F, deg F >= 1.
+
+    Returns
+    -------
+    (A, B, C, D) : numpy.ndarray, shapes (n, n), (n, 1), (1, n), (1, 1)
+
+    Raises
+    ------
+    ValueError
+        Bad coefficients, deg F < 1, or deg f > deg F.
+
+    >>> A, B, C, D = controllable_form([1.0, 2.0], [1.0, 3.0, 2.0])
+    >>> A.tolist(), B.ravel().tolist(), C.tolist(), D.tolist()
+    ([[-3.0, -2.0], [1.0, 0.0]], [1.0, 0.0], [[1.0, 2.0]], [[0.0]])
+    """
+    F = as_poly(F, "F")
+    f = as_poly(f, "f", allow_zero=True)
+    order = F.size - 1
+    if order < 1:
+        raise expected("F", "a polynomial of degree 1 or more", F.tolist())
+    if f.size > F.size:
+        raise expected("f", f"a numerator of degree at most deg F = {order}", f.tolist())
+    numerator = np.concatenate([np.zeros(F.size - f.size), f]) / F[0]
+    denominator = F / F[0]
+    A = np.vstack([-denominator[1:], np.eye(order - 1, order)])
+    B = np.eye(order, 1)
+    C = (numerator[1:] - numerator[0] * denominator[1:]).reshape(1, order)
+    D = np.array([[numerator[0]]])
+    return A, B, C, D
+
+
 def check_against_scipy(rhs: Callable, x0, t, expected, *, component: int = 0, output: Callable | None = None,
                         tolerance: float = 1e-8,
                         what: str = "the expansion", unit: str = "", verbose: bool = True,
@@ -148,13 +206,73 @@ def check_against_scipy(rhs: Callable, x0, t, expected, *, component: int = 0, o
         raise ValueError(f"check_against_scipy: expected: expected {t.size} values, one per time; "
                          f"got shape {values.shape!r}")
     options = {"method": "DOP853", "rtol": 1e-11, "atol": 1e-13, **solver_options}
-    solution = solve_ivp(rhs, (t[0], t[-1]), np.asarray(x0, dtype=float), t_eval=t, **options)
-    if not solution.success:
-        raise RuntimeError(f"check_against_scipy: solve_ivp failed: {solution.message}")
-    numerical = solution.y[component] if output is None else np.asarray(output(t, solution.y))
+    states = integrate(rhs, np.asarray(x0, dtype=float), t, options)
+    numerical = states[component] if output is None else np.asarray(output(t, states))
     max_error = float(np.max(np.abs(values - numerical)))
     result = ScipyCheck(what=what, t=t, numerical=numerical, max_error=max_error, tolerance=tolerance,
                         unit=unit)
     if verbose:
         print(result.verdict)
     return result
+
+
+def integrate(rhs: Callable, x0: np.ndarray, t: np.ndarray, options: dict) -> np.ndarray:
+    """scipy's ``solve_ivp(rhs, (t[0], t[-1]), x0, t_eval=t, **options).y``, scipy loaded in a forked child.
+
+    Raises
+    ------
+    RuntimeError
+        When the integration fails (scipy's message, or the error the right-hand side raised).
+    """
+    task = (rhs, x0, t, options)
+    if "scipy.integrate" in sys.modules or not hasattr(os, "fork"):
+        outcome = _solve(task)
+    else:
+        outcome = _in_forked_child(_solve, task)
+    for message, category in outcome["warnings"]:
+        warnings.warn(message, category, stacklevel=3)
+    if outcome["error"] is not None:
+        raise RuntimeError(f"check_against_scipy: solve_ivp failed: {outcome['error']}")
+    return outcome["states"]
+
+
+def _solve(task: tuple) -> dict:
+    """Run solve_ivp on ``(rhs, x0, t, options)``; its states, or its failure, and the warnings it raised."""
+    rhs, x0, t, options = task
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        try:
+            from scipy.integrate import solve_ivp
+
+            solution = solve_ivp(rhs, (t[0], t[-1]), x0, t_eval=t, **options)
+            error = None if solution.success else solution.message
+        except Exception as failure:  # the right-hand side's own error, reported by the parent
+            solution, error = None, f"{type(failure).__name__}: {failure}"
+    return {"states": None if error else solution.y, "error": error,
+            "warnings": [(str(w.message), w.category) for w in caught]}
+
+
+def _in_forked_child(function: Callable[[tuple], dict], task: tuple) -> dict:
+    """``function(task)`` computed in a forked child process and returned to this one through a pipe."""
+    for stream in (sys.stdout, sys.stderr):  # the child must not inherit (and print) unflushed text
+        stream.flush()
+    read_end, write_end = os.pipe()
+    pid = os.fork()
+    if pid == 0:  # the child: compute, send, exit without running the parent's exit handlers
+        os.close(read_end)
+        try:
+            payload = pickle.dumps(function(task))
+        except BaseException as failure:
+            payload = pickle.dumps({"states": None, "error": f"{type(failure).__name__}: {failure}",
+                                    "warnings": []})
+        with os.fdopen(write_end, "wb") as pipe:
+            pipe.write(payload)
+        os._exit(0)
+    os.close(write_end)
+    with os.fdopen(read_end, "rb") as pipe:
+        payload = pipe.read()
+    _, status = os.waitpid(pid, 0)
+    if not payload:
+        raise RuntimeError(f"check_against_scipy: the integrating child process ended without an answer "
+                           f"(wait status {status})")
+    return pickle.loads(payload)

@@ -358,3 +358,18 @@ def test_the_reports_airplane_loads_without_pint_and_a_conversion_loads_it():
             f"hv.load_airplane({str(template)!r}); print('pint' in sys.modules)")
     loaded = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
     assert loaded.split() == ["False", "True"]
+
+
+def test_a_loaded_airplane_changed_by_its_caller_does_not_change_the_next_load():
+    first = hv.load_airplane()
+    first.printed["example_I"]["lambda_1"] = 99.0
+    assert hv.load_airplane().printed["example_I"]["lambda_1"] != 99.0
+
+
+def test_an_edited_file_is_read_again(tmp_path):
+    path = tmp_path / "edited.yaml"
+    text = DEFAULT_AIRPLANE_PATH.read_text()
+    path.write_text(text)
+    before = hv.load_airplane(path).g
+    path.write_text(text.replace("g: {value: 32.2, unit: ft/s^2}", "g: {value: 32.174, unit: ft/s^2}"))
+    assert (before, hv.load_airplane(path).g) == (32.2, 32.174)

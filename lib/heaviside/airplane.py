@@ -48,6 +48,7 @@ AIRPLANE_TEMPLATE_PATH
 
 from __future__ import annotations
 
+import copy
 import dataclasses
 import functools
 import math
@@ -450,12 +451,18 @@ def load_airplane(name_or_path: str | Path | None = None) -> Airplane:
     source = _resolve(name_or_path)
     text = source.read_text(encoding="utf-8")
     try:
-        document = yaml.safe_load(text)
+        document = copy.deepcopy(_parsed(text))  # a copy: the reader and callers may change it
     except yaml.YAMLError as error:
         raise AirplaneDataError(f"{source}: not valid YAML ({error})") from error
     if document is None:
         raise AirplaneDataError(f"{source}: the file is empty; expected the airplane's data")
     return _Reader(source).airplane(document)
+
+
+@functools.lru_cache(maxsize=32)
+def _parsed(text: str) -> Any:
+    """``yaml.safe_load(text)``, kept by the file's text: a lesson loads the same file many times."""
+    return yaml.safe_load(text)
 
 
 def _is_finite_number(value: object) -> bool:

@@ -55,8 +55,8 @@ PROBE = OUTPUT / "browser_probe.ipynb"
 LATENCY_TIMEOUT_MS = 3000
 SETTLE_MS = 250
 WARM_UP_MOVES = 2
-DRAG_STEPS = 60  # one mouse move about every 15 ms: faster than any path here can draw
-DRAG_STEP_MS = 8
+DRAG_STEPS = 60  # mouse moves of a drag, dispatched in the page DRAG_STEP_MS apart (~1 s)
+DRAG_STEP_MS = 16  # about 60 moves a second, a real mouse's rate: faster than any path here can draw
 DRAG_PIXELS = 90
 REPRESENTATIVE = "06"  # the notebook whose first panel gets the time breakdown
 TARGET_MEDIAN_MS, TARGET_P95_MS, TARGET_RATIO, TARGET_FPS = 50.0, 100.0, 2.0, 20.0
@@ -174,6 +174,23 @@ PAGE_INSTRUMENTS = r"""
     },
     // The messages logged since watch(), as [time, bytes, kind]; stops the log.
     takeLog() { recording = false; return log.slice(); },
+    // A drag's moves, dispatched from the page every intervalMs (Playwright's own mouse moves each
+    // wait for the renderer's acknowledgement, about one frame, so they cannot come faster than
+    // ~20 a second): mousemove events on the document, button held, from x to x + dx. Resolves
+    // with [the moves dispatched, the time of the first and of the last] once all are dispatched.
+    dragMoves(x, y, dx, moves, intervalMs) {
+      return new Promise((resolve) => {
+        let k = 0, first = null, last = null;
+        const timer = setInterval(() => {
+          k += 1;
+          const at = x + dx * k / moves;
+          const move = {clientX: at, clientY: y, screenX: at, screenY: y, buttons: 1, bubbles: true};
+          document.documentElement.dispatchEvent(new MouseEvent("mousemove", move));  // noUiSlider's scope
+          last = performance.now(); if (first === null) first = last;
+          if (k >= moves) { clearInterval(timer); resolve([k, first, last]); }
+        }, intervalMs);
+      });
+    },
   };
 })();
 """
@@ -262,6 +279,7 @@ class CaseResult:
     missed: int = 0
     drag_fps: float | None = None
     drag_sends_per_s: float | None = None  # slider values the page sent the kernel during the drag
+    drag_moves_per_s: float | None = None  # mouse moves dispatched per second during the drag
     drag_tail_ms: float | None = None
     final_ok: bool | None = None
     messages: list[list[list]] = field(default_factory=list)  # per move: [ms after the key, bytes, kind]
@@ -344,11 +362,14 @@ class Timer:
         self.page.mouse.move(x, y)
         self.page.mouse.down()
         started = target.evaluate("t => window.__bench.watch(t)")
-        for step in range(1, DRAG_STEPS + 1):
-            self.page.mouse.move(x + direction * DRAG_PIXELS * step / DRAG_STEPS, y)
-            self.page.wait_for_timeout(DRAG_STEP_MS)
+        dx = direction * DRAG_PIXELS
+        moves, first, last = self.page.evaluate(
+            "([x, y, dx, n, ms]) => window.__bench.dragMoves(x, y, dx, n, ms)",
+            [x, y, dx, DRAG_STEPS, DRAG_STEP_MS])
         released = self.page.evaluate("() => performance.now()")
+        self.page.mouse.move(x + dx, y)
         self.page.mouse.up()
+        result.drag_moves_per_s = (moves - 1) / ((last - first) / 1000)
         self.settle(target, quiet_ms=1000)
         changes = self.page.evaluate("() => { window.__bench.stopWatch(); return window.__bench.changes; }")
         log = self.page.evaluate("() => window.__bench.takeLog()")
@@ -529,14 +550,15 @@ def message_timeline(messages: list[list[list]]) -> str:
 
 def print_table(results: list[CaseResult], floor: float) -> None:
     print(f"\n{'case':58s} {'moves':>5s} {'miss':>4s} {'median':>7s} {'p95':>7s} {'ratio':>6s} "
-          f"{'drag fps':>8s} {'sends/s':>7s} {'tail ms':>7s} final")
+          f"{'drag fps':>8s} {'sends/s':>7s} {'moves/s':>7s} {'tail ms':>7s} final")
     for r in results:
         fps = f"{r.drag_fps:8.1f}" if r.drag_fps is not None else f"{'-':>8s}"
         sends = f"{r.drag_sends_per_s:7.1f}" if r.drag_sends_per_s is not None else f"{'-':>7s}"
+        moves = f"{r.drag_moves_per_s:7.1f}" if r.drag_moves_per_s is not None else f"{'-':>7s}"
         tail = f"{r.drag_tail_ms:7.0f}" if r.drag_tail_ms is not None else f"{'-':>7s}"
         final = {True: "yes", False: "NO", None: "-"}[r.final_ok]
         print(f"{r.label[:58]:58s} {len(r.latencies):5d} {r.missed:4d} {r.median():7.1f} {r.p95():7.1f} "
-              f"{r.median() / floor:6.2f} {fps} {sends} {tail} {final}")
+              f"{r.median() / floor:6.2f} {fps} {sends} {moves} {tail} {final}")
 
 
 def main() -> None:

@@ -1,12 +1,13 @@
-"""Benchmark: how fast each interactive panel answers a slider move (issue 7).
+"""Benchmark: how fast each interactive panel answers a slider move, in the kernel.
 
 Every panel builder in :mod:`heaviside.teaching.panels` (a function named ``*_panel``, keyword
 arguments only, returning a :class:`heaviside.teaching.widgets.Panel`) is built with its defaults in
 this plain Python process, no browser. Its FIRST control is then swept over ~100 values
 across its range, and each move is timed: ``panel.set(name=value)`` (the update callback:
-recompute and update the artists, readout text, and the blit of the animated artists when
-nothing else changed) plus, when the move left the figure stale, ``fig.canvas.draw()`` (the
-full Agg render the browser's redraw request costs). Median and 95th percentile per panel
+recompute and update the artists and the readout, then copy the figure's data into the page's
+view, :class:`heaviside.teaching.widgets.FigureMirror`; a figure that stays on ipympl blits its
+animated artists instead) plus, when such an ipympl figure was left stale, ``fig.canvas.draw()``
+(the full Agg render the browser's redraw request costs). Median and 95th percentile per panel
 are printed against the target: median <= 30 ms, p95 <= 60 ms.
 
 The canvas is put in the state it has in a live notebook once the browser has connected

@@ -16,6 +16,8 @@ airplane_options, condition_key
 
 from __future__ import annotations
 
+import dataclasses
+
 import numpy as np
 
 from heaviside.airplane import list_airplanes, load_airplane
@@ -63,7 +65,7 @@ def _signed(value: float, digits: int = 3) -> str:
     return f"{rounded + 0.0:+.{digits}f}"
 
 
-def _warnings(motion, t: np.ndarray, bank_deg: np.ndarray, named_spiral) -> list[str]:
+def _warnings(roots: np.ndarray, t: np.ndarray, bank_deg: np.ndarray, named_spiral) -> list[str]:
     lines = []
     beyond = np.flatnonzero(np.abs(bank_deg) > LARGE_BANK_DEG)
     if beyond.size:
@@ -72,7 +74,7 @@ def _warnings(motion, t: np.ndarray, bank_deg: np.ndarray, named_spiral) -> list
     if named_spiral is not None and named_spiral.stability == "divergent":
         lines.append(f"⚠ the spiral diverges: left alone the bank doubles every "
                      f"{named_spiral.time_to_double:.3g} s.")
-    if any(root.real > 0 for root in motion.roots() if root.imag):
+    if any(root.real > 0 for root in roots if root.imag):
         lines.append("⚠ the lateral oscillation grows: the airplane is dynamically unstable here.")
     return lines
 
@@ -120,6 +122,16 @@ def airplane_panel(airplane: str | None = None, U0: float | None = None, t_end: 
     }
     state = {"airplane": airplane}
     reset = widgets.ControlReset(controls)
+    conditions_seen = {}  # (airplane, speed) -> (its aileron step's operators, the roots of F)
+
+    def step_at(name, speed, C_l, C_n):
+        """The aileron step; its operators and roots depend only on the condition, so are kept."""
+        if (name, speed) not in conditions_seen:
+            base = aileron_step(planes[name], speed)
+            conditions_seen[name, speed] = base, base.roots()
+        base, roots = conditions_seen[name, speed]
+        L0, N0 = planes[name].control_accelerations(C_l, C_n, base.derivatives.U0)
+        return dataclasses.replace(base, C_l=C_l, C_n=C_n, L0=L0, N0=N0), roots
 
     def update(values):
         if reset.active:
@@ -133,8 +145,7 @@ def airplane_panel(airplane: str | None = None, U0: float | None = None, t_end: 
             raise widgets.PanelMessage("C_l = 0: no aileron moment, nothing moves. Set a rolling moment.")
         plane = planes[name]
         _, _, illustrative = aileron_coefficients(plane)
-        motion = aileron_step(plane, speed, values["C_l"], values["C_n_per_C_l"] * values["C_l"])
-        roots = motion.roots()
+        motion, roots = step_at(name, speed, values["C_l"], values["C_n_per_C_l"] * values["C_l"])
         text = show_roll_response(lines, markers, t, motion.roll_rate(), roots)
         F = motion.F
         source = ("an illustrative choice, not data of this airplane" if illustrative
@@ -149,7 +160,7 @@ def airplane_panel(airplane: str | None = None, U0: float | None = None, t_end: 
                    f"({side_text})")
         bank = np.degrees(motion.bank()(t))
         spiral = next((mode for mode in lateral_modes(roots) if mode.family == "spiral"), None)
-        return "<br>".join([head, quartic, *text, *_warnings(motion, t, bank, spiral)])
+        return "<br>".join([head, quartic, *text, *_warnings(roots, t, bank, spiral)])
 
     return widgets.Panel("Your airplane: roots and the aileron step (cf. fig. 6)", controls, fig, update,
                          animated=[*lines.values(), markers])

@@ -60,6 +60,10 @@ def test_bad_times_and_mismatched_values_are_named():
         linear_system([[1.0, 2.0]], [0.0])
 
 
+LINUX = pytest.mark.skipif(not sys.platform.startswith("linux"), reason="the check forks only on Linux")
+
+
+@LINUX
 def test_the_forked_integration_returns_scipys_values_bit_for_bit():
     from heaviside.teaching.reference import _in_forked_child, _solve
 
@@ -71,6 +75,7 @@ def test_the_forked_integration_returns_scipys_values_bit_for_bit():
     np.testing.assert_array_equal(there["states"], here["states"])
 
 
+@LINUX
 def test_an_error_in_the_right_hand_side_comes_back_from_the_child_with_its_message():
     from heaviside.teaching.reference import _in_forked_child, _solve
 
@@ -82,6 +87,7 @@ def test_an_error_in_the_right_hand_side_comes_back_from_the_child_with_its_mess
     assert outcome["error"] == "ZeroDivisionError: the gust ended at t = 0"
 
 
+@LINUX
 def test_a_warning_raised_in_the_child_is_raised_again_here():
     from heaviside.teaching.reference import _in_forked_child, _solve
 
@@ -95,6 +101,7 @@ def test_a_warning_raised_in_the_child_is_raised_again_here():
     assert ("stiff here", RuntimeWarning) in outcome["warnings"]
 
 
+@LINUX
 def test_a_lesson_kernel_never_loads_scipy_for_its_check():
     code = ("import sys, numpy as np\n"
             "from heaviside.teaching.reference import check_against_scipy\n"

@@ -7,12 +7,13 @@ deterministic line: the verdict, the tolerance and the largest difference (round
 of ten, so the line does not change with the last bits of round-off).
 
 scipy (its integrate, linalg, optimize and special modules: about 55 MiB) is loaded only for the
-integration, and, where the operating system can fork (Linux, macOS), in a short-lived child
-process: the child is a copy of the kernel (it sees the same right-hand side, closures and all),
-imports scipy, integrates, sends back scipy's values and exits. A lesson's kernel so never holds
-scipy, and a class's many kernels stay lean; the values are scipy's own, bit for bit, and a
-warning scipy raises in the child is raised again in the kernel. Where scipy is already loaded,
-or fork is not available, the integration runs in the process itself.
+integration, and, on Linux (where forking a process with threads is safe for what the child
+does), in a short-lived child process: the child is a copy of the kernel (it sees the same
+right-hand side, closures and all), imports scipy, integrates, sends back scipy's values and
+exits. A lesson's kernel so never holds scipy, and a class's many kernels stay lean; the values
+are scipy's own, bit for bit, and a warning scipy raises in the child is raised again in the
+kernel. Where scipy is already loaded, or on another system, the integration runs in the process
+itself.
 
 Public API
 ----------
@@ -22,6 +23,8 @@ linear_system
     The right-hand side :math:`A x + u(t)` of a linear system with a forcing vector or function.
 controllable_form
     A state-space form (A, B, C, D) of ``x = f(D)/F(D) u``, the one ``scipy.signal.tf2ss`` gives.
+integrate
+    scipy's ``solve_ivp`` states at given times, computed in a forked child (see above).
 ScipyCheck
     The comparison: scipy's values, the largest difference, the verdict.
 """
@@ -225,7 +228,7 @@ def integrate(rhs: Callable, x0: np.ndarray, t: np.ndarray, options: dict) -> np
         When the integration fails (scipy's message, or the error the right-hand side raised).
     """
     task = (rhs, x0, t, options)
-    if "scipy.integrate" in sys.modules or not hasattr(os, "fork"):
+    if "scipy.integrate" in sys.modules or not sys.platform.startswith("linux"):
         outcome = _solve(task)
     else:
         outcome = _in_forked_child(_solve, task)

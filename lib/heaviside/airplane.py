@@ -211,7 +211,7 @@ class Airplane:
         Parameters
         ----------
         U0 : float
-            Flight speed in ft/s; one of :attr:`tabulated_speeds` (150, 88.5, 66 for the report's).
+            Flight speed in ft/s; one of :attr:`tabulated_speeds` (the report's table has three).
 
         Raises
         ------
@@ -256,8 +256,8 @@ class Airplane:
         Returns
         -------
         (L0, N0) : tuple of float
-            In rad/s². At Example I (C_l = 0.04, C_n = -0.01, U0 = 88.5) this is
-            (1.676, -0.2998); the report prints (1.68, -0.301) in (36).
+            In rad/s². At Example I's condition (the file's ``example_I``) these are (36)'s L0
+            and N0; lesson 07 compares them with the values the report prints.
         """
         for name, value in (("C_l", C_l), ("C_n", C_n), ("U0", U0)):
             if not _is_finite_number(value):

@@ -96,14 +96,15 @@ def stability_quartic(derivatives, g: float) -> np.ndarray:
     --------
     >>> import heaviside as hv
     >>> airplane = hv.load_airplane()
-    >>> F = hv.stability_quartic(airplane.derivatives(88.5), airplane.g)
+    >>> F = hv.stability_quartic(airplane.derivatives(airplane.example_i["U0"]), airplane.g)
     >>> [round(float(x), 2) for x in F]
     [1.0, 3.89, 4.75, 7.33, -1.13]
 
     Notes
     -----
-    At 88.5 ft/s the table gives c = 7.33, while the report prints 10.33 in (35a); the
-    other coefficients agree with (35a) to print precision.
+    At Example I's speed the table gives a c some 30 % below the one the report prints in (35a)
+    (the example above); the other coefficients agree with (35a) to print precision. Lesson 02
+    traces the difference.
     """
     L_v, L_p, L_r, N_v, N_p, N_r, Y_v, U, g = _terms(derivatives, g)
     # Written so that Y_v = Y_r = 0 gives (35) with exactly the same floating-point operations.

@@ -134,7 +134,7 @@ def lateral_step_by_step(derivatives, L0: float, N0: float, step: float, duratio
     Parameters
     ----------
     derivatives : heaviside.LateralDerivatives
-        The stability derivatives, e.g. ``hv.load_airplane().derivatives(88.5)``.
+        The stability derivatives, e.g. ``airplane.derivatives(airplane.example_i["U0"])``.
     L0, N0 : float
         Rolling and yawing control accelerations in rad/s², eq. (31).
     step : float
